@@ -1,0 +1,175 @@
+package org.tafbm.io;
+
+import java.io.BufferedReader;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.InputStreamReader;
+import java.io.Reader;
+import java.io.UncheckedIOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+
+/**
+ * Reads a pairs file: RFC 4180 CSV with a header row and at least the columns {@code id}, {@code wkt_detailed}
+ * and {@code wkt_generalized} (others are kept as attributes). Quoted fields may hold commas, doubled quotes and
+ * line breaks. The WKT is returned as text: parsing it is the caller's business, so that one unparsable row
+ * can be reported on its own instead of failing the file.
+ *
+ * <p>A file that cannot be read as such a table (missing column, unterminated quote) gives a
+ * {@link PairsFormatException} that names the file and line.
+ */
+public final class PairsCsv {
+
+    /** One data row: its 1-based line number in the file, its id, the two WKT texts and all its columns. */
+    public record Row(long line, String id, String wktDetailed, String wktGeneralized, Map<String, String> columns) {
+    }
+
+    /** The file cannot be read as a pairs table; the message names the file and line. */
+    public static final class PairsFormatException extends RuntimeException {
+        private static final long serialVersionUID = 1L;
+
+        public PairsFormatException(String message) {
+            super(message);
+        }
+    }
+
+    private PairsCsv() {
+    }
+
+    /** Reads a pairs file. @throws PairsFormatException see the class doc; UncheckedIOException on I/O errors */
+    public static List<Row> read(Path file) {
+        try (Reader r = Files.newBufferedReader(file, StandardCharsets.UTF_8)) {
+            return read(r, file.toString());
+        } catch (IOException e) {
+            throw new UncheckedIOException(file + ": " + e.getMessage(), e);
+        }
+    }
+
+    /** Reads a pairs table from a class-path resource, e.g. {@code /nls-helsinki/pairs-50k.csv}. */
+    public static List<Row> readResource(Class<?> anchor, String resource) {
+        InputStream in = anchor.getResourceAsStream(resource);
+        if (in == null) {
+            throw new PairsFormatException(resource + ": no such resource on the class path");
+        }
+        try (Reader r = new InputStreamReader(in, StandardCharsets.UTF_8)) {
+            return read(r, resource);
+        } catch (IOException e) {
+            throw new UncheckedIOException(resource + ": " + e.getMessage(), e);
+        }
+    }
+
+    /** Reads a pairs table; {@code name} names the source in messages. */
+    public static List<Row> read(Reader reader, String name) throws IOException {
+        List<List<String>> records = new ArrayList<>();
+        List<Long> lines = new ArrayList<>();
+        parse(new BufferedReader(reader), name, records, lines);
+        if (records.isEmpty()) {
+            throw new PairsFormatException(name + ": line 1: the file is empty (a header row is needed)");
+        }
+        List<String> header = records.get(0);
+        Map<String, Integer> index = new HashMap<>();
+        for (int i = 0; i < header.size(); i++) {
+            String h = header.get(i).trim();
+            if (i == 0 && h.startsWith("\uFEFF")) {
+                h = h.substring(1);
+            }
+            index.putIfAbsent(h.toLowerCase(Locale.ROOT), i);
+        }
+        for (String required : List.of("id", "wkt_detailed", "wkt_generalized")) {
+            if (!index.containsKey(required)) {
+                throw new PairsFormatException(name + ": line 1: no column '" + required
+                        + "' in the header (need id, wkt_detailed, wkt_generalized)");
+            }
+        }
+        int idCol = index.get("id");
+        int aCol = index.get("wkt_detailed");
+        int bCol = index.get("wkt_generalized");
+        List<Row> rows = new ArrayList<>(records.size() - 1);
+        for (int r = 1; r < records.size(); r++) {
+            List<String> rec = records.get(r);
+            if (rec.size() == 1 && rec.get(0).isEmpty()) {
+                continue; // a blank line
+            }
+            Map<String, String> cols = new java.util.LinkedHashMap<>();
+            for (int i = 0; i < header.size(); i++) {
+                cols.put(header.get(i).trim(), i < rec.size() ? rec.get(i) : "");
+            }
+            rows.add(new Row(lines.get(r), field(rec, idCol), field(rec, aCol), field(rec, bCol),
+                    Collections.unmodifiableMap(cols)));
+        }
+        return rows;
+    }
+
+    private static String field(List<String> rec, int i) {
+        return i < rec.size() ? rec.get(i) : "";
+    }
+
+    private static void parse(BufferedReader in, String name, List<List<String>> records, List<Long> lines)
+            throws IOException {
+        long line = 1;
+        long recordStart = 1;
+        List<String> rec = new ArrayList<>();
+        StringBuilder field = new StringBuilder();
+        boolean quoted = false;
+        boolean any = false;
+        int c;
+        while ((c = in.read()) != -1) {
+            any = true;
+            char ch = (char) c;
+            if (quoted) {
+                if (ch == '"') {
+                    in.mark(1);
+                    int next = in.read();
+                    if (next == '"') {
+                        field.append('"');
+                    } else {
+                        quoted = false;
+                        if (next != -1) {
+                            in.reset();
+                        }
+                    }
+                } else {
+                    if (ch == '\n') {
+                        line++;
+                    }
+                    field.append(ch);
+                }
+                continue;
+            }
+            switch (ch) {
+                case '"' -> quoted = true;
+                case ',' -> {
+                    rec.add(field.toString());
+                    field.setLength(0);
+                }
+                case '\r' -> { }
+                case '\n' -> {
+                    rec.add(field.toString());
+                    field.setLength(0);
+                    records.add(rec);
+                    lines.add(recordStart);
+                    rec = new ArrayList<>();
+                    line++;
+                    recordStart = line;
+                    any = false;
+                }
+                default -> field.append(ch);
+            }
+        }
+        if (quoted) {
+            throw new PairsFormatException(name + ": line " + recordStart + ": a quoted field is not closed");
+        }
+        if (any) {
+            rec.add(field.toString());
+            records.add(rec);
+            lines.add(recordStart);
+        }
+    }
+}
