@@ -1,27 +1,84 @@
 package org.tafbm.morph;
 
-import java.util.Collection;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
 import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Geometry;
+import org.locationtech.jts.geom.GeometryFactory;
+import org.locationtech.jts.geom.LinearRing;
 import org.locationtech.jts.geom.Polygon;
+import org.tafbm.internal.InputChecks;
+import org.tafbm.internal.RingPlan;
+import org.tafbm.internal.Rings;
+import org.tafbm.matching.SideMatcher;
+import org.tafbm.matching.SideMatching;
 
 /**
- * TAFBM (Li, Li &amp; Xie 2017). Placeholder: the implementation follows.
+ * Morphs a detailed building footprint a into its generalized footprint b with the turning angle function
+ * method (TAFBM) of Li, Li &amp; Xie (2017), "Morphing of building footprints using a turning angle function",
+ * ISPRS Int. J. Geo-Inf. 6, 173: every side keeps its turning angle while heterogeneous sides shrink away and
+ * homogeneous sides grow into b's sides, so right angles survive the whole way.
+ *
+ * <pre>{@code
+ * MorphPlan plan = new TafbmMorpher().plan(detailed, generalized);   // once per pair
+ * Polygon mid = plan.at(ScaleMapping.linear(10_000, 50_000).g(30_000)); // per map request, O(m)
+ * Polygon quick = TafbmMorpher.morph(detailed, generalized, 0.5);      // one-off
+ * }</pre>
+ *
+ * <h2>Promises</h2>
+ * <ul>
+ *   <li><b>Input</b>: each side a {@code Polygon} or a one-part {@code MultiPolygon}, valid, non-empty, with
+ *       finite coordinates and positive area. Anything else is a {@link MorphInputException} whose
+ *       {@code reason()} names the problem and the side. Rings may be clockwise or counter-clockwise, start
+ *       anywhere and repeat points: the plan is the same. Inputs are never mutated.</li>
+ *   <li><b>Ends</b>: at(1) is a with a's own vertices, at(0) is b.</li>
+ *   <li><b>Directions</b>: each intermediate side has its a side's direction turned by at most the rotation
+ *       between its matched a and b sides (≤ δ); sides that only shrink turn with their neighbours. When a and b
+ *       are both rectilinear, so is every intermediate shape (up to the small differences between the rotations
+ *       of a's sides onto b's).</li>
+ *   <li><b>Validity</b>: every result is a valid polygon; where the construction is not, a documented fallback
+ *       is reported ({@link TafbmPlan}).</li>
+ *   <li><b>Cost</b>: the plan holds everything that does not depend on g; evaluating is O(m) and allocates only
+ *       the result. Plans are immutable and thread-safe.</li>
+ *   <li><b>Holes</b>: holes of a and b are matched by overlap; matched holes morph like the shell, the others
+ *       grow or shrink about their interior point.</li>
+ * </ul>
+ *
+ * <h2>Choices the paper leaves open</h2>
+ * Segmentation and classification: {@link SideMatcher}. Closure, rotation, position, subsets without a
+ * homogeneous side: {@link org.tafbm.internal.RingPlan}. Start point: P1-P4 of section 4.1, with an optional
+ * anchor (P3) that wins; without it {@link TafbmOptions.StartPoint}.
+ *
+ * <h2>Known limits</h2>
+ * One-to-one pairs only (no aggregation or collapse to a point: that is a different operator). Only one anchor is
+ * honoured. Holes are matched greedily by overlap area. The validity check is exact; the fallbacks are not
+ * continuous in g where they switch on.
  */
 public final class TafbmMorpher implements MorphStrategy {
     private final TafbmOptions options;
+    private final RingPlan.Pin pinRule;
 
+    /** A morpher with {@link TafbmOptions#defaults()}. */
     public TafbmMorpher() {
         this(TafbmOptions.defaults());
     }
 
+    /** @throws NullPointerException if options is null */
     public TafbmMorpher(TafbmOptions options) {
         this.options = Objects.requireNonNull(options, "options");
+        this.pinRule = options.startPoint() == TafbmOptions.StartPoint.NEAREST ? RingPlan.Pin.NEAREST
+                : RingPlan.Pin.CENTRE;
     }
 
+    /**
+     * One-off morph with the default options.
+     *
+     * @throws MorphInputException on bad input (see the class doc)
+     * @throws IllegalArgumentException if g is NaN or outside [0, 1]
+     */
     public static Polygon morph(Geometry detailed, Geometry generalized, double g) {
+        InputChecks.g(g);
         return new TafbmMorpher().plan(detailed, generalized).at(g);
     }
 
@@ -35,11 +92,104 @@ public final class TafbmMorpher implements MorphStrategy {
     }
 
     @Override
-    public MorphPlan plan(Geometry detailed, Geometry generalized) {
-        return plan(detailed, generalized, List.of());
+    public TafbmPlan plan(Geometry detailed, Geometry generalized) {
+        return plan(detailed, generalized, null);
     }
 
-    public MorphPlan plan(Geometry detailed, Geometry generalized, Collection<Coordinate> anchors) {
-        throw new UnsupportedOperationException("not yet");
+    /**
+     * A plan whose start point is the vertex of a nearest the anchor (P3 of section 4.1: a topologically
+     * significant point such as where the building touches its neighbour). That vertex moves straight from its
+     * place in a to its matched place in b; when b keeps it, it does not move at all.
+     *
+     * @param anchor a point at or near a vertex of a's shell, or null for the default start point rule
+     * @throws MorphInputException on bad input; IllegalArgumentException for a non-finite anchor
+     */
+    public TafbmPlan plan(Geometry detailed, Geometry generalized, Coordinate anchor) {
+        Polygon a = InputChecks.polygon(detailed, "detailed");
+        Polygon b = InputChecks.polygon(generalized, "generalized");
+        if (anchor != null && !(Double.isFinite(anchor.x) && Double.isFinite(anchor.y))) {
+            throw new IllegalArgumentException("Anchor must have finite coordinates, not " + anchor);
+        }
+        a = (Polygon) a.copy();
+        b = (Polygon) b.copy();
+        GeometryFactory f = a.getFactory();
+        RingPlan shell = ringPlan(a.getExteriorRing(), b.getExteriorRing(), b.getArea(), anchor,
+                a.getCentroid().getCoordinate(), "shell");
+        List<RingPlan> matched = new ArrayList<>();
+        List<TafbmPlan.ScaledHole> lonely = new ArrayList<>();
+        matchHoles(f, a, b, matched, lonely);
+        return new TafbmPlan(a, b, shell, matched, lonely);
+    }
+
+    private RingPlan ringPlan(LinearRing ra, LinearRing rb, double areaB, Coordinate anchor, Coordinate centre,
+            String what) {
+        Coordinate[] ca = Rings.cleanCcw(ra);
+        Coordinate[] cb = Rings.cleanCcw(rb);
+        if (ca.length < 3) {
+            throw new MorphInputException("degenerate-detailed", "The detailed " + what
+                    + " has fewer than 3 distinct non-collinear vertices");
+        }
+        if (cb.length < 3) {
+            throw new MorphInputException("degenerate-generalized", "The generalized " + what
+                    + " has fewer than 3 distinct non-collinear vertices");
+        }
+        SideMatching m = new SideMatcher(options.radiusFor(areaB), options.angleTolerance()).match(ca, cb);
+        return RingPlan.of(m, anchor, pinRule, centre);
+    }
+
+    /** Greedy one-to-one matching of holes by overlap area, largest first. */
+    private void matchHoles(GeometryFactory f, Polygon a, Polygon b, List<RingPlan> matched,
+            List<TafbmPlan.ScaledHole> lonely) {
+        int na = a.getNumInteriorRing();
+        int nb = b.getNumInteriorRing();
+        if (na == 0 && nb == 0) {
+            return;
+        }
+        Polygon[] ha = new Polygon[na];
+        Polygon[] hb = new Polygon[nb];
+        for (int i = 0; i < na; i++) {
+            ha[i] = f.createPolygon(a.getInteriorRingN(i).getCoordinates());
+        }
+        for (int j = 0; j < nb; j++) {
+            hb[j] = f.createPolygon(b.getInteriorRingN(j).getCoordinates());
+        }
+        List<double[]> overlaps = new ArrayList<>();
+        for (int i = 0; i < na; i++) {
+            for (int j = 0; j < nb; j++) {
+                if (ha[i].getEnvelopeInternal().intersects(hb[j].getEnvelopeInternal())) {
+                    double area = ha[i].intersection(hb[j]).getArea();
+                    if (area > 0) {
+                        overlaps.add(new double[] {area, i, j});
+                    }
+                }
+            }
+        }
+        overlaps.sort((x, y) -> Double.compare(y[0], x[0]));
+        boolean[] usedA = new boolean[na];
+        boolean[] usedB = new boolean[nb];
+        for (double[] o : overlaps) {
+            int i = (int) o[1];
+            int j = (int) o[2];
+            if (!usedA[i] && !usedB[j]) {
+                usedA[i] = true;
+                usedB[j] = true;
+                matched.add(ringPlan(a.getInteriorRingN(i), b.getInteriorRingN(j), hb[j].getArea(), null,
+                        ha[i].getCentroid().getCoordinate(), "hole " + i));
+            }
+        }
+        for (int i = 0; i < na; i++) {
+            if (!usedA[i]) {
+                lonely.add(new TafbmPlan.ScaledHole(f, cw(a.getInteriorRingN(i)), true));
+            }
+        }
+        for (int j = 0; j < nb; j++) {
+            if (!usedB[j]) {
+                lonely.add(new TafbmPlan.ScaledHole(f, cw(b.getInteriorRingN(j)), false));
+            }
+        }
+    }
+
+    private static Coordinate[] cw(LinearRing r) {
+        return Rings.closed(Rings.cleanCcw(r), false);
     }
 }

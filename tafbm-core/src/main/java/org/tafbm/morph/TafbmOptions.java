@@ -20,14 +20,39 @@ public final class TafbmOptions {
     /** Default r as a multiple of √(area of b), used when no absolute radius is set. */
     public static final double DEFAULT_RELATIVE_RADIUS = 0.5;
 
-    private static final TafbmOptions DEFAULTS = new TafbmOptions(DEFAULT_ANGLE_TOLERANCE, Double.NaN);
+    /**
+     * Which vertex stays on its straight path from a to b when no anchor is given (section 4.1): the rest of the
+     * ring is built from it. Anchors given to {@link TafbmMorpher#plan(org.locationtech.jts.geom.Geometry,
+     * org.locationtech.jts.geom.Geometry, java.util.Collection)} always win (P3, the highest priority of P4).
+     */
+    public enum StartPoint {
+        /** P2: the vertex of a closest to a's centroid. */
+        CENTRE,
+        /** P1: the vertex that moves least between a and b. */
+        NEAREST
+    }
+
+    private static final TafbmOptions DEFAULTS =
+            new TafbmOptions(DEFAULT_ANGLE_TOLERANCE, Double.NaN, StartPoint.CENTRE);
 
     private final double angleTolerance;
     private final double matchRadius;
+    private final StartPoint startPoint;
 
-    private TafbmOptions(double angleTolerance, double matchRadius) {
+    private TafbmOptions(double angleTolerance, double matchRadius, StartPoint startPoint) {
         this.angleTolerance = angleTolerance;
         this.matchRadius = matchRadius;
+        this.startPoint = startPoint;
+    }
+
+    /** The start point rule used without anchors; default {@link StartPoint#CENTRE} (P2 outranks P1 in P4). */
+    public StartPoint startPoint() {
+        return startPoint;
+    }
+
+    /** @throws NullPointerException if rule is null */
+    public TafbmOptions withStartPoint(StartPoint rule) {
+        return new TafbmOptions(angleTolerance, matchRadius, java.util.Objects.requireNonNull(rule, "rule"));
     }
 
     /** The defaults: δ = {@value #DEFAULT_ANGLE_TOLERANCE}°, r relative to the footprint. */
@@ -53,7 +78,7 @@ public final class TafbmOptions {
         if (!(degrees >= 0 && degrees < 90)) {
             throw new IllegalArgumentException("Angle tolerance δ must be in [0, 90) degrees, not " + degrees);
         }
-        return new TafbmOptions(degrees, matchRadius);
+        return new TafbmOptions(degrees, matchRadius, startPoint);
     }
 
     /**
@@ -65,28 +90,28 @@ public final class TafbmOptions {
             throw new IllegalArgumentException("Match radius r must be positive and finite (or NaN for the default), not "
                     + radius);
         }
-        return new TafbmOptions(angleTolerance, radius);
+        return new TafbmOptions(angleTolerance, radius, startPoint);
     }
 
     /** r for a pair whose b has the given area. */
-    double radiusFor(double areaOfB) {
+    public double radiusFor(double areaOfB) {
         return Double.isNaN(matchRadius) ? DEFAULT_RELATIVE_RADIUS * Math.sqrt(areaOfB) : matchRadius;
     }
 
     @Override
     public boolean equals(Object o) {
         return o instanceof TafbmOptions t && Double.compare(t.angleTolerance, angleTolerance) == 0
-                && Double.compare(t.matchRadius, matchRadius) == 0;
+                && Double.compare(t.matchRadius, matchRadius) == 0 && t.startPoint == startPoint;
     }
 
     @Override
     public int hashCode() {
-        return Double.hashCode(angleTolerance) * 31 + Double.hashCode(matchRadius);
+        return (Double.hashCode(angleTolerance) * 31 + Double.hashCode(matchRadius)) * 31 + startPoint.hashCode();
     }
 
     @Override
     public String toString() {
         return "TafbmOptions[δ=" + angleTolerance + "°, r=" + (Double.isNaN(matchRadius)
-                ? DEFAULT_RELATIVE_RADIUS + "·√area(b)" : matchRadius) + "]";
+                ? DEFAULT_RELATIVE_RADIUS + "·√area(b)" : matchRadius) + ", start=" + startPoint + "]";
     }
 }

@@ -1,0 +1,363 @@
+package org.tafbm.internal;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.locationtech.jts.geom.Coordinate;
+import org.tafbm.matching.SideMatcher;
+import org.tafbm.matching.SideMatching;
+
+/**
+ * The g-independent part of the TAFBM morph of one ring (section 3.4 of Li, Li &amp; Xie 2017), and its
+ * evaluation at g in O(m). Not API.
+ *
+ * <p>Every side i of the intermediate ring has a length linear in g, λ_i(g) = p_i + q_i·g, straight from
+ * eq. 10-13: a heterogeneous side has λ = g·t (eq. 10), a homogeneous side of subset j has
+ * λ = t + (1 − g)·(t / t_sametotal)·(t_b − t_sametotal) (eq. 12, 13), so at g = 0 the homogeneous sides of a
+ * subset add up to b's side. What the paper leaves open is decided here:
+ * <ul>
+ *   <li><b>Rotation.</b> A side's direction turns from its a direction (g = 1) to its target (g = 0) by
+ *       normalized linear interpolation of the two unit vectors: homogeneous sides turn to their b side's
+ *       direction (by at most δ); heterogeneous sides turn by their subset's mean rotation (the length-weighted
+ *       rotation of its homogeneous sides, else the ring's), so sides that turn alike keep their angles exactly
+ *       and a right angle stays right.</li>
+ *   <li><b>Subsets with no homogeneous side</b> (a staircase that b replaces by a diagonal, a cut-off corner)
+ *       and empty subsets: all their sides are heterogeneous, and b's side is inserted in the middle of the
+ *       subset with length (1 − g)·t_b and b's direction, so it grows from nothing as the others vanish
+ *       (eq. 12 would divide by zero).</li>
+ *   <li><b>Closure.</b> With fixed directions the lengths of eq. 13 do not close the ring in general. The
+ *       lengths are corrected by the least change that closes it, weighted by length:
+ *       λ'_i = λ_i·(1 − u_iᵀ M⁻¹ E), E = Σ λ_i u_i, M = Σ λ_i u_i u_iᵀ. Directions are untouched (right angles
+ *       survive), zero-length sides stay zero, and since E = 0 at both ends the ends stay exact.</li>
+ *   <li><b>Position.</b> One vertex (the start point, section 4.1) moves on the straight line from its place in
+ *       a to its place in b; the ring is built from it.</li>
+ * </ul>
+ */
+public final class RingPlan {
+    private final double[] ax;
+    private final double[] ay;
+    private final double[] bx;
+    private final double[] by;
+    private final boolean[] turns;
+    private final double[] p;
+    private final double[] q;
+    private final boolean[] emit;
+    private final int outCount;
+    private final int pin;
+    private final double pinAx;
+    private final double pinAy;
+    private final double pinBx;
+    private final double pinBy;
+    private final int homogeneousSides;
+    private final int insertedSides;
+
+    private RingPlan(Builder k, int pin, Coordinate pinA, Coordinate pinB) {
+        int n = k.ax.size();
+        ax = toArray(k.ax);
+        ay = toArray(k.ay);
+        bx = toArray(k.bx);
+        by = toArray(k.by);
+        p = toArray(k.p);
+        q = toArray(k.q);
+        turns = new boolean[n];
+        emit = new boolean[n];
+        int count = 0;
+        for (int i = 0; i < n; i++) {
+            turns[i] = ax[i] != bx[i] || ay[i] != by[i];
+            int next = (i + 1) % n;
+            // the vertex at the end of side i is collinear at every g when both sides turn alike
+            boolean same = ax[i] == ax[next] && ay[i] == ay[next] && bx[i] == bx[next] && by[i] == by[next];
+            emit[i] = !same || next == pin;
+            if (emit[i]) {
+                count++;
+            }
+        }
+        this.outCount = count;
+        this.pin = pin;
+        this.pinAx = pinA.x;
+        this.pinAy = pinA.y;
+        this.pinBx = pinB.x;
+        this.pinBy = pinB.y;
+        this.homogeneousSides = k.homogeneous;
+        this.insertedSides = k.inserted;
+    }
+
+    /** Which vertex is pinned (moves straight from a to b). */
+    public enum Pin {
+        /** P2: the vertex of a closest to a's centroid. */
+        CENTRE,
+        /** P1: the vertex that moves least. */
+        NEAREST
+    }
+
+    /**
+     * Builds the plan of one ring pair.
+     *
+     * @param m the side matching of a (detailed) to b (generalized)
+     * @param anchor a point of a that should stay put (P3), or null
+     * @param rule the start point rule without anchor
+     * @param centre a's centroid (for {@link Pin#CENTRE})
+     */
+    public static RingPlan of(SideMatching m, Coordinate anchor, Pin rule, Coordinate centre) {
+        int na = m.sizeA();
+        int nb = m.sizeB();
+        double[] len = new double[na];
+        double[] alpha = new double[na];
+        for (int i = 0; i < na; i++) {
+            Coordinate s = m.vertexA(i);
+            Coordinate e = m.vertexA((i + 1) % na);
+            len[i] = s.distance(e);
+        }
+        // directions come from the original side a piece lies on, so pieces of one side are exactly parallel
+        for (int i = 0; i < na; i++) {
+            alpha[i] = sourceAzimuth(m, i);
+        }
+        double[] beta = new double[nb];
+        double[] blen = new double[nb];
+        for (int j = 0; j < nb; j++) {
+            Coordinate s = m.vertexB(j);
+            Coordinate e = m.vertexB((j + 1) % nb);
+            beta[j] = Math.atan2(e.y - s.y, e.x - s.x);
+            blen[j] = s.distance(e);
+        }
+        // the rotation of each subset, and of the whole ring, from its homogeneous sides (length-weighted)
+        double[] rho = new double[nb];
+        double[] weight = new double[nb];
+        double rhoAll = 0;
+        double weightAll = 0;
+        for (int i = 0; i < na; i++) {
+            if (m.isHomogeneous(i)) {
+                int j = m.subsetOf(i);
+                double r = SideMatcher.wrap(beta[j] - alpha[i]);
+                rho[j] += r * len[i];
+                weight[j] += len[i];
+                rhoAll += r * len[i];
+                weightAll += len[i];
+            }
+        }
+        rhoAll = weightAll > 0 ? rhoAll / weightAll : 0;
+        Builder k = new Builder();
+        int[] planIndexOfA = new int[na];
+        for (int j = 0; j < nb; j++) {
+            int s = m.split(j);
+            int e = m.split(j + 1);
+            double same = 0;
+            for (int i = s; i < e; i++) {
+                if (m.isHomogeneous(i)) {
+                    same += len[i];
+                }
+            }
+            double bxj = Math.cos(beta[j]);
+            double byj = Math.sin(beta[j]);
+            if (same > 0) {
+                double r = rho[j] / weight[j];
+                for (int i = s; i < e; i++) {
+                    planIndexOfA[i] = k.size();
+                    double cx = Math.cos(alpha[i]);
+                    double cy = Math.sin(alpha[i]);
+                    if (m.isHomogeneous(i)) {
+                        double p0 = len[i] * blen[j] / same; // eq. 13 at g = 0
+                        k.add(cx, cy, bxj, byj, p0, len[i] - p0);
+                        k.homogeneous++;
+                    } else {
+                        k.add(cx, cy, Math.cos(alpha[i] + r), Math.sin(alpha[i] + r), 0, len[i]); // eq. 10
+                    }
+                }
+            } else {
+                // no homogeneous side: b's side grows in the middle of the subset while a's sides vanish
+                double half = 0;
+                for (int i = s; i < e; i++) {
+                    half += len[i];
+                }
+                half /= 2;
+                double run = 0;
+                boolean placed = false;
+                for (int i = s; i < e; i++) {
+                    if (!placed && run >= half) {
+                        k.add(bxj, byj, bxj, byj, blen[j], -blen[j]);
+                        k.inserted++;
+                        placed = true;
+                    }
+                    planIndexOfA[i] = k.size();
+                    k.add(Math.cos(alpha[i]), Math.sin(alpha[i]), Math.cos(alpha[i] + rhoAll),
+                            Math.sin(alpha[i] + rhoAll), 0, len[i]);
+                    run += len[i];
+                }
+                if (!placed) {
+                    k.add(bxj, byj, bxj, byj, blen[j], -blen[j]);
+                    k.inserted++;
+                }
+            }
+        }
+        // where each plan vertex sits in a (g = 1) and in b (g = 0)
+        int n = k.size();
+        double[] qx = new double[n];
+        double[] qy = new double[n];
+        Coordinate b0 = m.vertexB(0);
+        double x = b0.x;
+        double y = b0.y;
+        for (int i = 0; i < n; i++) {
+            qx[i] = x;
+            qy[i] = y;
+            x += k.p.get(i) * k.bx.get(i);
+            y += k.p.get(i) * k.by.get(i);
+        }
+        int pinA = choosePin(m, anchor, rule, centre, planIndexOfA, qx, qy);
+        Coordinate a = m.vertexA(pinA);
+        int pinPlan = planIndexOfA[pinA];
+        return new RingPlan(k, pinPlan, a, new Coordinate(qx[pinPlan], qy[pinPlan]));
+    }
+
+    private static double sourceAzimuth(SideMatching m, int i) {
+        // pieces of one source side: walk back to the piece that starts at an original vertex
+        int na = m.sizeA();
+        int start = i;
+        int guard = 0;
+        while (m.isInserted(start) && m.sourceSideA((start - 1 + na) % na) == m.sourceSideA(i) && guard++ < na) {
+            start = (start - 1 + na) % na;
+        }
+        int end = (i + 1) % na;
+        guard = 0;
+        while (m.isInserted(end) && m.sourceSideA(end) == m.sourceSideA(i) && guard++ < na) {
+            end = (end + 1) % na;
+        }
+        Coordinate s = m.vertexA(start);
+        Coordinate e = m.vertexA(end);
+        return Math.atan2(e.y - s.y, e.x - s.x);
+    }
+
+    private static int choosePin(SideMatching m, Coordinate anchor, Pin rule, Coordinate centre, int[] planIndexOfA,
+            double[] qx, double[] qy) {
+        int best = -1;
+        double bestD = Double.POSITIVE_INFINITY;
+        for (int i = 0; i < m.sizeA(); i++) {
+            if (m.isInserted(i)) {
+                continue;
+            }
+            Coordinate v = m.vertexA(i);
+            double d;
+            if (anchor != null) {
+                d = v.distance(anchor);
+            } else if (rule == Pin.CENTRE) {
+                d = v.distance(centre);
+            } else {
+                int k = planIndexOfA[i];
+                d = Math.hypot(v.x - qx[k], v.y - qy[k]);
+            }
+            if (d < bestD) {
+                bestD = d;
+                best = i;
+            }
+        }
+        return best < 0 ? 0 : best;
+    }
+
+    /** Number of vertices of the intermediate ring (without closing point), for 0 &lt; g &lt; 1. */
+    public int outputSize() {
+        return outCount;
+    }
+
+    public int homogeneousSides() {
+        return homogeneousSides;
+    }
+
+    public int insertedSides() {
+        return insertedSides;
+    }
+
+    /** Number of sides of the plan. */
+    public int sides() {
+        return p.length;
+    }
+
+    /**
+     * The intermediate ring at 0 &lt; g &lt; 1, closed, counter-clockwise as built, starting at the pinned vertex;
+     * {@code null} when the closure correction would flip a side (the construction has no valid answer there).
+     * Allocates only the returned array and its coordinates.
+     */
+    public Coordinate[] at(double g) {
+        int n = p.length;
+        double h = 1 - g;
+        double ex = 0;
+        double ey = 0;
+        double mxx = 0;
+        double mxy = 0;
+        double myy = 0;
+        for (int i = 0; i < n; i++) {
+            double ux = g * ax[i] + h * bx[i];
+            double uy = g * ay[i] + h * by[i];
+            if (turns[i]) {
+                double inv = 1 / Math.sqrt(ux * ux + uy * uy);
+                ux *= inv;
+                uy *= inv;
+            }
+            double l = p[i] + q[i] * g;
+            ex += l * ux;
+            ey += l * uy;
+            mxx += l * ux * ux;
+            mxy += l * ux * uy;
+            myy += l * uy * uy;
+        }
+        double det = mxx * myy - mxy * mxy;
+        double cx = det != 0 ? (myy * ex - mxy * ey) / det : 0;
+        double cy = det != 0 ? (mxx * ey - mxy * ex) / det : 0;
+        Coordinate[] out = new Coordinate[outCount + 1];
+        double x = g * pinAx + h * pinBx;
+        double y = g * pinAy + h * pinBy;
+        out[0] = new Coordinate(x, y);
+        int k = 1;
+        for (int s = 0; s < n; s++) {
+            int i = (pin + s) % n;
+            double ux = g * ax[i] + h * bx[i];
+            double uy = g * ay[i] + h * by[i];
+            if (turns[i]) {
+                double inv = 1 / Math.sqrt(ux * ux + uy * uy);
+                ux *= inv;
+                uy *= inv;
+            }
+            double l = p[i] + q[i] * g;
+            double corrected = l * (1 - (ux * cx + uy * cy));
+            if (l > 0 && !(corrected > 0)) {
+                return null;
+            }
+            x += corrected * ux;
+            y += corrected * uy;
+            if (emit[i] && k < outCount) {
+                out[k++] = new Coordinate(x, y);
+            }
+        }
+        out[outCount] = new Coordinate(out[0].x, out[0].y);
+        return out;
+    }
+
+    private static double[] toArray(List<Double> list) {
+        double[] a = new double[list.size()];
+        for (int i = 0; i < a.length; i++) {
+            a[i] = list.get(i);
+        }
+        return a;
+    }
+
+    private static final class Builder {
+        final List<Double> ax = new ArrayList<>();
+        final List<Double> ay = new ArrayList<>();
+        final List<Double> bx = new ArrayList<>();
+        final List<Double> by = new ArrayList<>();
+        final List<Double> p = new ArrayList<>();
+        final List<Double> q = new ArrayList<>();
+        int homogeneous;
+        int inserted;
+
+        void add(double aX, double aY, double bX, double bY, double p0, double q0) {
+            ax.add(aX);
+            ay.add(aY);
+            bx.add(bX);
+            by.add(bY);
+            p.add(p0);
+            q.add(q0);
+        }
+
+        int size() {
+            return ax.size();
+        }
+    }
+}

@@ -1,0 +1,105 @@
+package org.tafbm.internal;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.locationtech.jts.algorithm.Orientation;
+import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.LinearRing;
+
+/**
+ * Ring clean-up shared by the morphs: open coordinate arrays (no closing point), counter-clockwise, without
+ * repeated points or collinear vertices. Not API.
+ */
+public final class Rings {
+    /** A turn (radians) below which a vertex counts as collinear and is removed. */
+    static final double COLLINEAR_TURN = 1e-9;
+
+    private Rings() {
+    }
+
+    /**
+     * The ring's vertices, counter-clockwise, without closing point, repeated points or collinear vertices.
+     * Never mutates the ring. May return fewer than 3 points for a degenerate ring.
+     */
+    public static Coordinate[] cleanCcw(LinearRing ring) {
+        Coordinate[] c = ring.getCoordinates();
+        List<Coordinate> pts = new ArrayList<>(c.length);
+        for (int i = 0; i < c.length - 1; i++) {
+            Coordinate p = c[i];
+            if (pts.isEmpty() || !pts.get(pts.size() - 1).equals2D(p)) {
+                pts.add(new Coordinate(p.x, p.y));
+            }
+        }
+        while (pts.size() > 1 && pts.get(0).equals2D(pts.get(pts.size() - 1))) {
+            pts.remove(pts.size() - 1);
+        }
+        // drop collinear vertices until none is left (a removal can make a neighbour collinear)
+        boolean changed = true;
+        while (changed && pts.size() > 3) {
+            changed = false;
+            for (int i = 0; i < pts.size() && pts.size() > 3; i++) {
+                Coordinate p = pts.get((i - 1 + pts.size()) % pts.size());
+                Coordinate q = pts.get(i);
+                Coordinate r = pts.get((i + 1) % pts.size());
+                if (Math.abs(turn(p, q, r)) < COLLINEAR_TURN) {
+                    pts.remove(i);
+                    i--;
+                    changed = true;
+                }
+            }
+        }
+        Coordinate[] out = pts.toArray(new Coordinate[0]);
+        if (out.length >= 3 && signedArea(out) < 0) {
+            reverse(out);
+        }
+        return out;
+    }
+
+    /** Signed area of an open ring (positive counter-clockwise). */
+    public static double signedArea(Coordinate[] open) {
+        double s = 0;
+        int n = open.length;
+        double x0 = open[0].x;
+        double y0 = open[0].y;
+        for (int i = 0; i < n; i++) {
+            Coordinate p = open[i];
+            Coordinate q = open[(i + 1) % n];
+            s += (p.x - x0) * (q.y - y0) - (q.x - x0) * (p.y - y0);
+        }
+        return s / 2;
+    }
+
+    /** Turn at q going p → q → r, in (−π, π], positive counter-clockwise. */
+    public static double turn(Coordinate p, Coordinate q, Coordinate r) {
+        double ux = q.x - p.x;
+        double uy = q.y - p.y;
+        double vx = r.x - q.x;
+        double vy = r.y - q.y;
+        return Math.atan2(ux * vy - uy * vx, ux * vx + uy * vy);
+    }
+
+    static void reverse(Coordinate[] a) {
+        for (int i = 0, j = a.length - 1; i < j; i++, j--) {
+            Coordinate t = a[i];
+            a[i] = a[j];
+            a[j] = t;
+        }
+    }
+
+    /** A closed copy of an open ring, in the given orientation. */
+    public static Coordinate[] closed(Coordinate[] open, boolean counterClockwise) {
+        Coordinate[] out = new Coordinate[open.length + 1];
+        boolean ccw = signedArea(open) > 0;
+        for (int i = 0; i < open.length; i++) {
+            Coordinate p = ccw == counterClockwise ? open[i] : open[(open.length - i) % open.length];
+            out[i] = new Coordinate(p.x, p.y);
+        }
+        out[open.length] = new Coordinate(out[0].x, out[0].y);
+        return out;
+    }
+
+    /** Whether a closed ring is counter-clockwise (JTS's robust test). */
+    public static boolean isCcw(Coordinate[] closed) {
+        return Orientation.isCCW(closed);
+    }
+}

@@ -1,0 +1,121 @@
+package org.tafbm.internal;
+
+import org.locationtech.jts.algorithm.Orientation;
+import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.Polygon;
+import org.locationtech.jts.operation.valid.IsValidOp;
+
+/**
+ * Fast validity tests for morph results. Not API.
+ *
+ * <p>A hole-free ring of up to {@value #SCAN_LIMIT} vertices is tested here without allocation: every pair of
+ * non-adjacent sides must be disjoint and adjacent sides must not fold back, decided with JTS's robust
+ * orientation predicate ({@link Orientation#index}) so the verdict agrees with {@link IsValidOp}. The test is
+ * stricter than IsValidOp in one way only: a ring that touches itself at a point is rejected here too, as it is
+ * there. Larger rings and polygons with holes go to {@link IsValidOp}.
+ */
+public final class Validity {
+    static final int SCAN_LIMIT = 256;
+
+    private Validity() {
+    }
+
+    /** Whether a closed ring is simple and has positive (counter-clockwise) area. */
+    public static boolean isSimpleCcwRing(Coordinate[] r) {
+        int n = r.length - 1;
+        if (n < 3 || signedAreaClosed(r) <= 0) {
+            return false;
+        }
+        for (int i = 0; i < n; i++) {
+            Coordinate p0 = r[i];
+            Coordinate p1 = r[i + 1];
+            if (p0.equals2D(p1)) {
+                return false;
+            }
+            Coordinate p2 = r[i + 2 <= n ? i + 2 : 1];
+            // adjacent sides fold back onto each other: collinear and opposite
+            if (Orientation.index(p0, p1, p2) == Orientation.COLLINEAR
+                    && (p1.x - p0.x) * (p2.x - p1.x) + (p1.y - p0.y) * (p2.y - p1.y) < 0) {
+                return false;
+            }
+            double minx = Math.min(p0.x, p1.x);
+            double maxx = Math.max(p0.x, p1.x);
+            double miny = Math.min(p0.y, p1.y);
+            double maxy = Math.max(p0.y, p1.y);
+            for (int j = i + 2; j < n; j++) {
+                if (i == 0 && j == n - 1) {
+                    continue; // adjacent through the closing vertex
+                }
+                Coordinate q0 = r[j];
+                Coordinate q1 = r[j + 1];
+                if (Math.max(q0.x, q1.x) < minx || Math.min(q0.x, q1.x) > maxx
+                        || Math.max(q0.y, q1.y) < miny || Math.min(q0.y, q1.y) > maxy) {
+                    continue;
+                }
+                if (intersects(p0, p1, q0, q1)) {
+                    return false;
+                }
+            }
+        }
+        return true;
+    }
+
+    /** Whether a polygon is valid: the fast ring test for small hole-free shells, else {@link IsValidOp}. */
+    public static boolean isValid(Polygon polygon) {
+        if (polygon.getNumInteriorRing() == 0 && polygon.getExteriorRing().getNumPoints() <= SCAN_LIMIT + 1) {
+            Coordinate[] c = polygon.getExteriorRing().getCoordinates();
+            if (signedAreaClosed(c) < 0) {
+                return isSimpleCcwRing(Rings.closed(open(c), true));
+            }
+            return isSimpleCcwRing(c);
+        }
+        return IsValidOp.isValid(polygon);
+    }
+
+    /** Whether a ring of the given size is checked by the fast path. */
+    public static boolean fastPath(int closedSize) {
+        return closedSize <= SCAN_LIMIT + 1;
+    }
+
+    static boolean intersects(Coordinate p0, Coordinate p1, Coordinate q0, Coordinate q1) {
+        int o1 = Orientation.index(p0, p1, q0);
+        int o2 = Orientation.index(p0, p1, q1);
+        int o3 = Orientation.index(q0, q1, p0);
+        int o4 = Orientation.index(q0, q1, p1);
+        if (o1 * o2 < 0 && o3 * o4 < 0) {
+            return true;
+        }
+        if (o1 == 0 && onSegment(p0, p1, q0)) {
+            return true;
+        }
+        if (o2 == 0 && onSegment(p0, p1, q1)) {
+            return true;
+        }
+        if (o3 == 0 && onSegment(q0, q1, p0)) {
+            return true;
+        }
+        return o4 == 0 && onSegment(q0, q1, p1);
+    }
+
+    private static boolean onSegment(Coordinate a, Coordinate b, Coordinate c) {
+        return Math.min(a.x, b.x) <= c.x && c.x <= Math.max(a.x, b.x)
+                && Math.min(a.y, b.y) <= c.y && c.y <= Math.max(a.y, b.y);
+    }
+
+    /** Signed area of a closed ring, positive counter-clockwise; no allocation. */
+    public static double signedAreaClosed(Coordinate[] r) {
+        double s = 0;
+        double x0 = r[0].x;
+        double y0 = r[0].y;
+        for (int i = 0; i < r.length - 1; i++) {
+            s += (r[i].x - x0) * (r[i + 1].y - y0) - (r[i + 1].x - x0) * (r[i].y - y0);
+        }
+        return s / 2;
+    }
+
+    private static Coordinate[] open(Coordinate[] closed) {
+        Coordinate[] o = new Coordinate[closed.length - 1];
+        System.arraycopy(closed, 0, o, 0, o.length);
+        return o;
+    }
+}

@@ -1,0 +1,384 @@
+package org.tafbm.matching;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.Envelope;
+import org.locationtech.jts.index.strtree.STRtree;
+
+/**
+ * Matches the sides of a detailed ring a to the sides of its generalized ring b (Li, Li &amp; Xie 2017,
+ * section 3.3), and classifies each side of a as homogeneous or heterogeneous with its b side (eq. 7, 8).
+ *
+ * <p>Segmentation follows the paper: each vertex of b takes the nearest vertex of a within the radius r as a
+ * split point, and the split points cut a into N_b subsets, subset j going to b's side j. The paper leaves
+ * open what happens when this breaks; the rules here:
+ * <ul>
+ *   <li><b>Start pair.</b> The b vertex closest to its a split point (P1 of section 4.1) starts both rings,
+ *       so the segmentation is anchored where a and b agree best.</li>
+ *   <li><b>Cyclic order.</b> Nearest-vertex assignment can map b vertices out of order. The split points kept
+ *       are a longest non-decreasing run of their arc positions along a (a longest non-decreasing subsequence,
+ *       O(N_b log N_b)); each b vertex left out is re-placed at the nearest point of a's boundary between its
+ *       neighbours' split points. The subsets are therefore always a cyclically ordered partition.</li>
+ *   <li><b>No a vertex within r</b>, or re-placed: the split point is the nearest point of a's boundary (within
+ *       the allowed arc); when it falls inside a side, the side is cut there into two collinear pieces. This is
+ *       also how a b with more vertices than a (N_b &gt; N_a, which the paper excludes) is handled.</li>
+ *   <li>Two b vertices on the same split point give an <b>empty subset</b>: that b side has no counterpart in
+ *       a, and the morph grows it from nothing.</li>
+ * </ul>
+ *
+ * <p>Rings are open (no closing point), counter-clockwise, without repeated points (as
+ * {@link org.tafbm.internal.Rings#cleanCcw} gives them). Cost: O(N_a + N_b log N_a) for the nearest vertices
+ * (STR-tree above a few hundred vertex pairs, plain scan below), plus the boundary projections of re-placed
+ * vertices, each over the arc its neighbours allow.
+ *
+ * <p>Immutable and thread-safe.
+ */
+public final class SideMatcher {
+    private static final int SCAN_LIMIT = 1 << 12;
+
+    private final double radius;
+    private final double angleTolerance;
+
+    /**
+     * @param radius r, in map units (positive)
+     * @param angleToleranceDegrees δ of eq. 7, 8, in [0, 90)
+     * @throws IllegalArgumentException outside those ranges
+     */
+    public SideMatcher(double radius, double angleToleranceDegrees) {
+        if (!(radius > 0)) {
+            throw new IllegalArgumentException("Match radius must be positive, not " + radius);
+        }
+        if (!(angleToleranceDegrees >= 0 && angleToleranceDegrees < 90)) {
+            throw new IllegalArgumentException("Angle tolerance must be in [0, 90) degrees, not "
+                    + angleToleranceDegrees);
+        }
+        this.radius = radius;
+        this.angleTolerance = Math.toRadians(angleToleranceDegrees);
+    }
+
+    /** Convenience: {@code new SideMatcher(radius, δ).match(a, b)}. */
+    public static SideMatching match(Coordinate[] a, Coordinate[] b, double radius, double angleToleranceDegrees) {
+        return new SideMatcher(radius, angleToleranceDegrees).match(a, b);
+    }
+
+    /**
+     * @param a the detailed ring: open, counter-clockwise, at least 3 distinct vertices
+     * @param b the generalized ring: same
+     */
+    public SideMatching match(Coordinate[] a, Coordinate[] b) {
+        if (a == null || b == null || a.length < 3 || b.length < 3) {
+            throw new IllegalArgumentException("Both rings need at least 3 vertices");
+        }
+        int n = a.length;
+        int m = b.length;
+        double[] cum = new double[n + 1];
+        for (int i = 0; i < n; i++) {
+            cum[i + 1] = cum[i] + a[i].distance(a[(i + 1) % n]);
+        }
+        double perimeter = cum[n];
+        double eps = 1e-9 * perimeter;
+
+        // 1. each b vertex: nearest a vertex within r, else the nearest boundary point
+        double[] pos = new double[m];
+        double[] dist = new double[m];
+        int[] nearest = nearestVertices(a, b);
+        for (int j = 0; j < m; j++) {
+            int k = nearest[j];
+            double d = a[k].distance(b[j]);
+            if (d <= radius) {
+                pos[j] = cum[k];
+                dist[j] = d;
+            } else {
+                double[] pd = project(a, cum, b[j], 0, perimeter);
+                pos[j] = pd[0];
+                dist[j] = pd[1];
+            }
+        }
+        // 2. the start pair: the b vertex closest to its split point (P1)
+        int j0 = 0;
+        for (int j = 1; j < m; j++) {
+            if (dist[j] < dist[j0]) {
+                j0 = j;
+            }
+        }
+        double origin = pos[j0];
+        double[] t = new double[m];
+        for (int jj = 0; jj < m; jj++) {
+            double v = pos[(j0 + jj) % m] - origin;
+            if (v < 0) {
+                v += perimeter;
+            }
+            if (v >= perimeter - eps) {
+                v = jj == 0 ? 0 : perimeter - eps; // numerically at the start: keep order, place at the end
+            }
+            t[jj] = jj == 0 ? 0 : v;
+        }
+        // 3. keep a longest non-decreasing run; re-place the others between their neighbours
+        boolean[] keep = longestNonDecreasing(t);
+        keep[0] = true;
+        double lower = 0;
+        for (int jj = 1; jj < m; jj++) {
+            if (keep[jj] && t[jj] >= lower) {
+                lower = t[jj];
+                continue;
+            }
+            double upper = perimeter;
+            for (int k = jj + 1; k < m; k++) {
+                if (keep[k]) {
+                    upper = t[k];
+                    break;
+                }
+            }
+            if (upper < lower) {
+                upper = lower;
+            }
+            double abs = origin + lower;
+            double[] pd = project(a, cum, b[(j0 + jj) % m], abs, origin + upper);
+            double v = pd[0] - origin;
+            t[jj] = Math.max(lower, Math.min(upper, v));
+            lower = t[jj];
+        }
+        return build(a, b, cum, j0, origin, t, eps);
+    }
+
+    private SideMatching build(Coordinate[] a, Coordinate[] b, double[] cum, int j0, double origin, double[] t,
+            double eps) {
+        int n = a.length;
+        int m = b.length;
+        double perimeter = cum[n];
+        // a's vertices in order from the origin, with their relative arc positions
+        int first = 0;
+        double bestRel = Double.POSITIVE_INFINITY;
+        double[] rel = new double[n];
+        for (int i = 0; i < n; i++) {
+            double r = cum[i] - origin;
+            if (r < -eps) {
+                r += perimeter;
+            }
+            if (Math.abs(r) <= eps || Math.abs(r - perimeter) <= eps) {
+                r = 0;
+            }
+            rel[i] = r;
+            if (r < bestRel) {
+                bestRel = r;
+                first = i;
+            }
+        }
+        List<Coordinate> verts = new ArrayList<>(n + m);
+        List<Integer> source = new ArrayList<>(n + m);
+        List<Boolean> inserted = new ArrayList<>(n + m);
+        List<Double> at = new ArrayList<>(n + m);
+        int[] split = new int[m];
+        int jj = 0;
+        // origin itself may lie inside a side: the side just before the first vertex
+        int prevSide = (first - 1 + n) % n;
+        if (rel[first] > eps) {
+            verts.add(pointAt(a, cum, prevSide, origin));
+            source.add(prevSide);
+            inserted.add(true);
+            at.add(0.0);
+        }
+        for (int step = 0; step <= n; step++) {
+            double vr = step < n ? rel[(first + step) % n] : perimeter;
+            int side = step < n ? (first + step) % n : -1;
+            // split points strictly before this vertex, inserted inside the side that leads to it
+            while (jj < m && t[jj] < vr - eps) {
+                double tj = t[jj];
+                if (!at.isEmpty() && Math.abs(at.get(at.size() - 1) - tj) <= eps) {
+                    split[jj++] = verts.size() - 1;
+                    continue;
+                }
+                int carrier = (first + step - 1 + n) % n;
+                verts.add(pointAt(a, cum, carrier, origin + tj));
+                source.add(carrier);
+                inserted.add(true);
+                at.add(tj);
+                split[jj++] = verts.size() - 1;
+            }
+            if (step == n) {
+                break;
+            }
+            verts.add(a[side].copy());
+            source.add(side);
+            inserted.add(false);
+            at.add(vr);
+            while (jj < m && Math.abs(t[jj] - vr) <= eps) {
+                split[jj++] = verts.size() - 1;
+            }
+        }
+        while (jj < m) {
+            split[jj++] = verts.size(); // at the very end of the ring: empty tail subsets
+        }
+        int na = verts.size();
+        Coordinate[] av = verts.toArray(new Coordinate[0]);
+        int[] src = new int[na];
+        boolean[] ins = new boolean[na];
+        for (int i = 0; i < na; i++) {
+            src[i] = source.get(i);
+            ins[i] = inserted.get(i);
+        }
+        Coordinate[] bv = new Coordinate[m];
+        for (int j = 0; j < m; j++) {
+            bv[j] = b[(j0 + j) % m].copy();
+        }
+        int[] subset = new int[na];
+        boolean[] hom = new boolean[na];
+        for (int j = 0; j < m; j++) {
+            int end = j + 1 < m ? split[j + 1] : na;
+            double beta = Math.atan2(bv[(j + 1) % m].y - bv[j].y, bv[(j + 1) % m].x - bv[j].x);
+            for (int i = split[j]; i < end; i++) {
+                subset[i] = j;
+                Coordinate p = a[src[i]];
+                Coordinate q = a[(src[i] + 1) % n];
+                double alpha = Math.atan2(q.y - p.y, q.x - p.x);
+                hom[i] = Math.abs(wrap(alpha - beta)) <= angleTolerance; // eq. 7
+            }
+        }
+        return new SideMatching(av, src, ins, bv, j0, split, subset, hom);
+    }
+
+    /** An angle wrapped into (−π, π]. */
+    public static double wrap(double angle) {
+        double w = Math.IEEEremainder(angle, 2 * Math.PI);
+        return w <= -Math.PI ? w + 2 * Math.PI : w;
+    }
+
+    private static Coordinate pointAt(Coordinate[] a, double[] cum, int side, double absArc) {
+        int n = a.length;
+        double perimeter = cum[n];
+        double s = absArc % perimeter;
+        if (s < 0) {
+            s += perimeter;
+        }
+        double len = cum[side + 1] - cum[side];
+        double f = len > 0 ? (s - cum[side]) / len : 0;
+        if (f < 0) {
+            f += perimeter / len; // the arc wrapped past the start of the ring
+        }
+        f = Math.max(0, Math.min(1, f));
+        Coordinate p = a[side];
+        Coordinate q = a[(side + 1) % n];
+        return new Coordinate(p.x + f * (q.x - p.x), p.y + f * (q.y - p.y));
+    }
+
+    /**
+     * The nearest point of a's boundary to c between absolute arc positions from and to (to may exceed the
+     * perimeter: the arc wraps). Returns {absolute arc position, distance}.
+     */
+    private static double[] project(Coordinate[] a, double[] cum, Coordinate c, double from, double to) {
+        int n = a.length;
+        double perimeter = cum[n];
+        double bestPos = from;
+        double best = Double.POSITIVE_INFINITY;
+        if (to - from <= 0) {
+            Coordinate p = pointAt(a, cum, sideAt(cum, from), from);
+            return new double[] {from, p.distance(c)};
+        }
+        // walk the sides that overlap [from, to], in absolute arc positions (possibly past one perimeter)
+        double base = Math.floor(from / perimeter) * perimeter;
+        int side = sideAt(cum, from - base);
+        double sideStart = base + cum[side];
+        for (int guard = 0; guard <= n + 1; guard++) {
+            double len = cum[side + 1] - cum[side];
+            double s0 = Math.max(from, sideStart);
+            double s1 = Math.min(to, sideStart + len);
+            if (s1 >= s0 && len > 0) {
+                Coordinate p = a[side];
+                Coordinate q = a[(side + 1) % n];
+                double dx = q.x - p.x;
+                double dy = q.y - p.y;
+                double f = ((c.x - p.x) * dx + (c.y - p.y) * dy) / (len * len);
+                double f0 = (s0 - sideStart) / len;
+                double f1 = (s1 - sideStart) / len;
+                f = Math.max(f0, Math.min(f1, f));
+                double x = p.x + f * dx;
+                double y = p.y + f * dy;
+                double d = Math.hypot(c.x - x, c.y - y);
+                if (d < best) {
+                    best = d;
+                    bestPos = sideStart + f * len;
+                }
+            }
+            sideStart += len;
+            if (sideStart >= to) {
+                break;
+            }
+            side = (side + 1) % n;
+        }
+        return new double[] {bestPos, best};
+    }
+
+    private static int sideAt(double[] cum, double s) {
+        int n = cum.length - 1;
+        int k = Arrays.binarySearch(cum, 0, n, s);
+        int i = k >= 0 ? k : -k - 2;
+        return Math.max(0, Math.min(n - 1, i));
+    }
+
+    private static int[] nearestVertices(Coordinate[] a, Coordinate[] b) {
+        int[] out = new int[b.length];
+        if ((long) a.length * b.length <= SCAN_LIMIT) {
+            for (int j = 0; j < b.length; j++) {
+                double best = Double.POSITIVE_INFINITY;
+                for (int i = 0; i < a.length; i++) {
+                    double dx = a[i].x - b[j].x;
+                    double dy = a[i].y - b[j].y;
+                    double d = dx * dx + dy * dy;
+                    if (d < best) {
+                        best = d;
+                        out[j] = i;
+                    }
+                }
+            }
+            return out;
+        }
+        STRtree tree = new STRtree();
+        for (int i = 0; i < a.length; i++) {
+            tree.insert(new Envelope(a[i]), i);
+        }
+        tree.build();
+        for (int j = 0; j < b.length; j++) {
+            // the query item is the b vertex itself; tree items are a's vertex indices
+            Object hit = tree.nearestNeighbour(new Envelope(b[j]), b[j],
+                    (x, y) -> point(a, x.getItem()).distance(point(a, y.getItem())));
+            out[j] = (Integer) hit;
+        }
+        return out;
+    }
+
+    private static Coordinate point(Coordinate[] a, Object item) {
+        return item instanceof Integer i ? a[i] : (Coordinate) item;
+    }
+
+    /** Marks a longest non-decreasing subsequence of t (patience sorting, O(m log m)). */
+    static boolean[] longestNonDecreasing(double[] t) {
+        int m = t.length;
+        int[] tails = new int[m];
+        int[] prev = new int[m];
+        int len = 0;
+        for (int i = 0; i < m; i++) {
+            int lo = 0;
+            int hi = len;
+            while (lo < hi) { // first tail strictly greater than t[i]
+                int mid = (lo + hi) >>> 1;
+                if (t[tails[mid]] <= t[i]) {
+                    lo = mid + 1;
+                } else {
+                    hi = mid;
+                }
+            }
+            prev[i] = lo > 0 ? tails[lo - 1] : -1;
+            tails[lo] = i;
+            if (lo == len) {
+                len++;
+            }
+        }
+        boolean[] keep = new boolean[m];
+        for (int i = len > 0 ? tails[len - 1] : -1; i >= 0; i = prev[i]) {
+            keep[i] = true;
+        }
+        return keep;
+    }
+}

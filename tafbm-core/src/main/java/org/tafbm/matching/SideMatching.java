@@ -1,0 +1,91 @@
+package org.tafbm.matching;
+
+import org.locationtech.jts.geom.Coordinate;
+
+/**
+ * The result of {@link SideMatcher}: a's ring split into N_b cyclically ordered subsets, subset j mapped to b's
+ * side j (from b vertex j to j + 1), and each side of a classified as homogeneous (eq. 7) or heterogeneous
+ * (eq. 8) against its b side.
+ *
+ * <p>Both rings are open and counter-clockwise, and both start at the matched start pair: b vertex 0 is matched
+ * to a vertex 0. a's ring may hold extra vertices on its sides where a b vertex was matched to a point inside an
+ * a side ({@link #isInserted(int)}); they split a side into collinear pieces that keep the side's direction.
+ *
+ * <p>Immutable.
+ */
+public final class SideMatching {
+    private final Coordinate[] a;
+    private final int[] aSource;
+    private final boolean[] inserted;
+    private final Coordinate[] b;
+    private final int[] split;
+    private final int[] subset;
+    private final boolean[] homogeneous;
+    private final int bStart;
+
+    SideMatching(Coordinate[] a, int[] aSource, boolean[] inserted, Coordinate[] b, int bStart, int[] split,
+            int[] subset, boolean[] homogeneous) {
+        this.a = a;
+        this.aSource = aSource;
+        this.inserted = inserted;
+        this.b = b;
+        this.bStart = bStart;
+        this.split = split;
+        this.subset = subset;
+        this.homogeneous = homogeneous;
+    }
+
+    /** Number of vertices (= sides) of a, split points included. */
+    public int sizeA() {
+        return a.length;
+    }
+
+    /** Number of vertices (= sides) of b. */
+    public int sizeB() {
+        return b.length;
+    }
+
+    /** Vertex i of a (split points included), starting at the start pair. */
+    public Coordinate vertexA(int i) {
+        return a[i].copy();
+    }
+
+    /** Vertex j of b, starting at the start pair. */
+    public Coordinate vertexB(int j) {
+        return b[j].copy();
+    }
+
+    /** Which vertex of the cleaned b ring (as given to the matcher) is b vertex 0 here. */
+    public int startOfB() {
+        return bStart;
+    }
+
+    /** The side of the cleaned a ring (as given to the matcher) that side i of a lies on. */
+    public int sourceSideA(int i) {
+        return aSource[i];
+    }
+
+    /** Whether vertex i of a is a split point inserted inside a side of the original ring. */
+    public boolean isInserted(int i) {
+        return inserted[i];
+    }
+
+    /**
+     * The vertex of a matched to b vertex j: subset j holds a's sides split(j) … split(j + 1) − 1, with
+     * split(0) = 0 and split(N_b) = N_a. Consecutive equal values mean an empty subset: b side j has no
+     * counterpart in a.
+     */
+    public int split(int j) {
+        return j == b.length ? a.length : split[j];
+    }
+
+    /** The b side (= subset) that a's side i belongs to. */
+    public int subsetOf(int i) {
+        return subset[i];
+    }
+
+    /** Whether a's side i is homogeneous with its b side (eq. 7); heterogeneous (eq. 8) otherwise. */
+    public boolean isHomogeneous(int i) {
+        return homogeneous[i];
+    }
+}

@@ -1,0 +1,229 @@
+package org.tafbm.morph;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Optional;
+import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.GeometryFactory;
+import org.locationtech.jts.geom.LinearRing;
+import org.locationtech.jts.geom.Polygon;
+import org.locationtech.jts.operation.valid.IsValidOp;
+import org.tafbm.internal.InputChecks;
+import org.tafbm.internal.RingPlan;
+import org.tafbm.internal.Validity;
+
+/**
+ * The TAFBM morph plan of one footprint pair, made by {@link TafbmMorpher}. Immutable and thread-safe: every
+ * evaluation reads only final arrays and allocates only its result.
+ *
+ * <p>{@link #evaluate(double)} promises a valid polygon at every g:
+ * <ul>
+ *   <li>g = 1 gives a copy of a (its own vertices), g = 0 a copy of b.</li>
+ *   <li>In between, the TAFBM construction ({@link org.tafbm.internal.RingPlan}) for the shell and each matched
+ *       hole, and holes present on one side only scaled about their interior point by g (a's) or 1 − g (b's), so
+ *       they appear or vanish continuously.</li>
+ *   <li>Every result is checked. Where the construction is not valid, a fallback gives a valid polygon and says
+ *       so ({@link MorphResult#reason()}): {@code hole-shrunk} (a hole that would cross the shell or another
+ *       hole is shrunk about its interior point until it fits), {@code hole-dropped} (no shrinking fitted),
+ *       {@code invalid-intermediate} (the shell itself is not simple at this g: the nearer end, a for g ≥ ½ and
+ *       b below, is returned).</li>
+ * </ul>
+ */
+public final class TafbmPlan implements MorphPlan {
+    private static final double[] SHRINK = {0.75, 0.5, 0.25, 0.1};
+
+    private final Polygon a;
+    private final Polygon b;
+    private final GeometryFactory factory;
+    private final RingPlan shell;
+    private final RingPlan[] matchedHoles;
+    private final ScaledHole[] lonelyHoles;
+
+    TafbmPlan(Polygon a, Polygon b, RingPlan shell, List<RingPlan> matchedHoles, List<ScaledHole> lonelyHoles) {
+        this.a = a;
+        this.b = b;
+        this.factory = a.getFactory();
+        this.shell = shell;
+        this.matchedHoles = matchedHoles.toArray(new RingPlan[0]);
+        this.lonelyHoles = lonelyHoles.toArray(new ScaledHole[0]);
+    }
+
+    @Override
+    public Polygon detailed() {
+        return a;
+    }
+
+    @Override
+    public Polygon generalized() {
+        return b;
+    }
+
+    @Override
+    public Optional<String> fallback() {
+        return Optional.empty();
+    }
+
+    /** Number of sides of the shell's plan (a's sides, split points and inserted b sides). */
+    public int shellSides() {
+        return shell.sides();
+    }
+
+    /** Number of homogeneous sides of the shell (eq. 7). */
+    public int shellHomogeneousSides() {
+        return shell.homogeneousSides();
+    }
+
+    /** Number of b sides inserted into the shell because their subset had no homogeneous side. */
+    public int shellInsertedSides() {
+        return shell.insertedSides();
+    }
+
+    /** Holes matched between a and b (morphed), and holes on one side only (scaled). */
+    public int matchedHoles() {
+        return matchedHoles.length;
+    }
+
+    public int unmatchedHoles() {
+        return lonelyHoles.length;
+    }
+
+    @Override
+    public MorphResult evaluate(double g) {
+        InputChecks.g(g);
+        if (g == 1.0) {
+            return MorphResult.ok((Polygon) a.copy(), g);
+        }
+        if (g == 0.0) {
+            return MorphResult.ok((Polygon) b.copy(), g);
+        }
+        Coordinate[] outer = shell.at(g);
+        if (outer == null || !shellValid(outer)) {
+            return MorphResult.fallback((Polygon) (g >= 0.5 ? a : b).copy(), g, "invalid-intermediate");
+        }
+        LinearRing shellRing = factory.createLinearRing(outer);
+        int holes = matchedHoles.length + lonelyHoles.length;
+        if (holes == 0) {
+            return MorphResult.ok(factory.createPolygon(shellRing), g);
+        }
+        List<Coordinate[]> rings = new ArrayList<>(holes);
+        boolean broken = false;
+        for (RingPlan h : matchedHoles) {
+            Coordinate[] c = h.at(g);
+            if (c == null || !Validity.isSimpleCcwRing(c)) {
+                broken = true; // handled by the hole repair below: shrink the hole's a and b shapes instead
+                c = null;
+            }
+            rings.add(c == null ? null : reversed(c));
+        }
+        for (ScaledHole h : lonelyHoles) {
+            rings.add(h.at(g));
+        }
+        if (!broken) {
+            Polygon p = polygon(shellRing, rings);
+            if (IsValidOp.isValid(p)) {
+                return MorphResult.ok(p, g);
+            }
+        }
+        return repairHoles(shellRing, rings, g);
+    }
+
+    private boolean shellValid(Coordinate[] outer) {
+        if (Validity.fastPath(outer.length)) {
+            return Validity.isSimpleCcwRing(outer);
+        }
+        return Validity.signedAreaClosed(outer) > 0
+                && IsValidOp.isValid(factory.createPolygon(factory.createLinearRing(outer)));
+    }
+
+    /**
+     * Shrinks each hole that does not fit (crosses the shell or another hole, or is not simple) about its interior
+     * point, step by step, and drops it when nothing fits; holes are taken in order, each fitted against the shell
+     * and the holes already kept.
+     */
+    private MorphResult repairHoles(LinearRing shellRing, List<Coordinate[]> rings, double g) {
+        Polygon shellOnly = factory.createPolygon(shellRing);
+        List<LinearRing> kept = new ArrayList<>();
+        boolean dropped = false;
+        for (Coordinate[] ring : rings) {
+            Coordinate[] candidate = ring;
+            LinearRing fitted = null;
+            if (candidate != null) {
+                Coordinate centre = ScaledHole.interiorPoint(factory, candidate);
+                if (fits(shellRing, kept, candidate)) {
+                    fitted = factory.createLinearRing(candidate);
+                } else {
+                    for (double f : SHRINK) {
+                        Coordinate[] s = ScaledHole.scale(candidate, centre, f);
+                        if (fits(shellRing, kept, s)) {
+                            fitted = factory.createLinearRing(s);
+                            break;
+                        }
+                    }
+                }
+            }
+            if (fitted == null) {
+                dropped = true;
+            } else {
+                kept.add(fitted);
+            }
+        }
+        Polygon p = factory.createPolygon(shellRing, kept.toArray(new LinearRing[0]));
+        if (!IsValidOp.isValid(p)) {
+            p = shellOnly;
+            dropped = true;
+        }
+        return MorphResult.fallback(p, g, dropped ? "hole-dropped" : "hole-shrunk");
+    }
+
+    private boolean fits(LinearRing shellRing, List<LinearRing> kept, Coordinate[] hole) {
+        List<LinearRing> all = new ArrayList<>(kept);
+        all.add(factory.createLinearRing(hole));
+        return IsValidOp.isValid(factory.createPolygon(shellRing, all.toArray(new LinearRing[0])));
+    }
+
+    private Polygon polygon(LinearRing shellRing, List<Coordinate[]> rings) {
+        LinearRing[] holes = new LinearRing[rings.size()];
+        for (int i = 0; i < holes.length; i++) {
+            holes[i] = factory.createLinearRing(rings.get(i));
+        }
+        return factory.createPolygon(shellRing, holes);
+    }
+
+    private static Coordinate[] reversed(Coordinate[] c) {
+        Coordinate[] r = new Coordinate[c.length];
+        for (int i = 0; i < c.length; i++) {
+            r[i] = c[c.length - 1 - i];
+        }
+        return r;
+    }
+
+    /** A hole on one side only: scaled about its interior point by g (a's hole) or 1 − g (b's hole). */
+    static final class ScaledHole {
+        private final Coordinate[] ring;
+        private final Coordinate centre;
+        private final boolean ofA;
+
+        ScaledHole(GeometryFactory f, Coordinate[] closedCw, boolean ofA) {
+            this.ring = closedCw;
+            this.centre = interiorPoint(f, closedCw);
+            this.ofA = ofA;
+        }
+
+        Coordinate[] at(double g) {
+            return scale(ring, centre, ofA ? g : 1 - g);
+        }
+
+        static Coordinate interiorPoint(GeometryFactory f, Coordinate[] closed) {
+            Polygon p = f.createPolygon(closed);
+            return p.getInteriorPoint().getCoordinate();
+        }
+
+        static Coordinate[] scale(Coordinate[] ring, Coordinate c, double f) {
+            Coordinate[] out = new Coordinate[ring.length];
+            for (int i = 0; i < ring.length; i++) {
+                out[i] = new Coordinate(c.x + f * (ring[i].x - c.x), c.y + f * (ring[i].y - c.y));
+            }
+            return out;
+        }
+    }
+}
