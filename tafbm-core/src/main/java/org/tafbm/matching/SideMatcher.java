@@ -18,7 +18,7 @@ import org.locationtech.jts.index.strtree.STRtree;
  *   <li><b>Start pair.</b> The b vertex closest to its a split point (P1 of section 4.1) starts both rings,
  *       so the segmentation is anchored where a and b agree best.</li>
  *   <li><b>Cyclic order.</b> Nearest-vertex assignment can map b vertices out of order. The split points kept
- *       are a longest non-decreasing run of their arc positions along a (a longest non-decreasing subsequence,
+ *       are a longest increasing run of their arc positions along a (a longest increasing subsequence,
  *       O(N_b log N_b)); each b vertex left out is re-placed at the nearest point of a's boundary between its
  *       neighbours' split points. The subsets are therefore always a cyclically ordered partition.</li>
  *   <li><b>No a vertex within r</b>, or re-placed: the split point is the nearest point of a's boundary (within
@@ -115,8 +115,8 @@ public final class SideMatcher {
             }
             t[jj] = jj == 0 ? 0 : v;
         }
-        // 3. keep a longest non-decreasing run; re-place the others between their neighbours
-        boolean[] keep = longestNonDecreasing(t);
+        // 3. keep a longest increasing run; re-place the others between their neighbours
+        boolean[] keep = longestIncreasing(t);
         keep[0] = true;
         double lower = 0;
         for (int jj = 1; jj < m; jj++) {
@@ -352,8 +352,11 @@ public final class SideMatcher {
         return item instanceof Integer i ? a[i] : (Coordinate) item;
     }
 
-    /** Marks a longest non-decreasing subsequence of t (patience sorting, O(m log m)). */
-    static boolean[] longestNonDecreasing(double[] t) {
+    /**
+     * Marks a longest strictly increasing subsequence of t (patience sorting, O(m log m)). Strict, so that several
+     * b vertices piled on one a vertex count once: they would otherwise outvote a run of distinct matches.
+     */
+    static boolean[] longestIncreasing(double[] t) {
         int m = t.length;
         int[] tails = new int[m];
         int[] prev = new int[m];
@@ -361,9 +364,9 @@ public final class SideMatcher {
         for (int i = 0; i < m; i++) {
             int lo = 0;
             int hi = len;
-            while (lo < hi) { // first tail strictly greater than t[i]
+            while (lo < hi) { // first tail not below t[i]: strictly increasing runs
                 int mid = (lo + hi) >>> 1;
-                if (t[tails[mid]] <= t[i]) {
+                if (t[tails[mid]] < t[i]) {
                     lo = mid + 1;
                 } else {
                     hi = mid;
