@@ -5,6 +5,7 @@ import java.util.List;
 import org.locationtech.jts.geom.Coordinate;
 import org.tafbm.matching.SideMatcher;
 import org.tafbm.matching.SideMatching;
+import org.tafbm.morph.SideInterpolation;
 
 /**
  * The g-independent part of the TAFBM morph of one ring (section 3.4 of Li, Li &amp; Xie 2017), and its
@@ -49,6 +50,8 @@ public final class RingPlan {
     private final double pinBy;
     private final int homogeneousSides;
     private final int insertedSides;
+    /** Sides shorter than this are dropped from results: 1e-9 of a's perimeter. */
+    private final double tiny;
 
     private RingPlan(Builder k, int pin, Coordinate pinA, Coordinate pinB) {
         int n = k.ax.size();
@@ -77,6 +80,11 @@ public final class RingPlan {
         this.pinAy = pinA.y;
         this.pinBx = pinB.x;
         this.pinBy = pinB.y;
+        double perimeter = 0;
+        for (int i = 0; i < n; i++) {
+            perimeter += Math.abs(p[i] + q[i]);
+        }
+        this.tiny = 1e-9 * perimeter;
         this.homogeneousSides = k.homogeneous;
         this.insertedSides = k.inserted;
     }
@@ -150,16 +158,22 @@ public final class RingPlan {
             double byj = Math.sin(beta[j]);
             if (same > 0) {
                 double r = rho[j] / weight[j];
+                double[] sub = java.util.Arrays.copyOfRange(len, s, e);
+                boolean[] subHom = new boolean[e - s];
+                for (int i = s; i < e; i++) {
+                    subHom[i - s] = m.isHomogeneous(i);
+                }
+                double[] atB = SideInterpolation.lengths(sub, subHom, blen[j], 0); // λ(0); λ(1) is a's length
                 for (int i = s; i < e; i++) {
                     planIndexOfA[i] = k.size();
                     double cx = Math.cos(alpha[i]);
                     double cy = Math.sin(alpha[i]);
+                    double p0 = atB[i - s];
                     if (m.isHomogeneous(i)) {
-                        double p0 = len[i] * blen[j] / same; // eq. 13 at g = 0
                         k.add(cx, cy, bxj, byj, p0, len[i] - p0);
                         k.homogeneous++;
                     } else {
-                        k.add(cx, cy, Math.cos(alpha[i] + r), Math.sin(alpha[i] + r), 0, len[i]); // eq. 10
+                        k.add(cx, cy, Math.cos(alpha[i] + r), Math.sin(alpha[i] + r), p0, len[i] - p0);
                     }
                 }
             } else {
@@ -321,11 +335,20 @@ public final class RingPlan {
             }
             x += corrected * ux;
             y += corrected * uy;
+            if (corrected < tiny) {
+                continue; // a side that has all but vanished (g near 0 or 1): its end merges into its start
+            }
             if (emit[i] && k < outCount) {
                 out[k++] = new Coordinate(x, y);
             }
         }
-        out[outCount] = new Coordinate(out[0].x, out[0].y);
+        while (k > 1 && Math.abs(out[k - 1].x - out[0].x) + Math.abs(out[k - 1].y - out[0].y) < tiny) {
+            k--; // the sides closing the ring have vanished: the last vertex is the start
+        }
+        if (k < outCount) {
+            out = java.util.Arrays.copyOf(out, k + 1); // rare: only where sides have vanished
+        }
+        out[k] = new Coordinate(out[0].x, out[0].y);
         return out;
     }
 

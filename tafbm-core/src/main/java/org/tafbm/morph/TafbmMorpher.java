@@ -11,6 +11,7 @@ import org.locationtech.jts.geom.Polygon;
 import org.tafbm.internal.InputChecks;
 import org.tafbm.internal.RingPlan;
 import org.tafbm.internal.Rings;
+import org.tafbm.internal.Validity;
 import org.tafbm.matching.SideMatcher;
 import org.tafbm.matching.SideMatching;
 
@@ -47,7 +48,9 @@ import org.tafbm.matching.SideMatching;
  *
  * <h2>Choices the paper leaves open</h2>
  * Segmentation and classification: {@link SideMatcher}. Closure, rotation, position, subsets without a
- * homogeneous side: {@link org.tafbm.internal.RingPlan}. Start point: P1-P4 of section 4.1, with an optional
+ * homogeneous side: {@link org.tafbm.internal.RingPlan}. When the shell's construction is not simple at the
+ * plan-time probes g = ¼, ½, ¾, the shell is matched again with r × ¼, ⅒ and 1/20 and the first that passes is
+ * kept ({@link TafbmPlan#matchRadius()} reports the r used). Start point: P1-P4 of section 4.1, with an optional
  * anchor (P3) that wins; without it {@link TafbmOptions.StartPoint}.
  *
  * <h2>Known limits</h2>
@@ -56,6 +59,8 @@ import org.tafbm.matching.SideMatching;
  * continuous in g where they switch on.
  */
 public final class TafbmMorpher implements MorphStrategy {
+    private static final double[] PROBES = {0.25, 0.5, 0.75};
+    private static final double[] RETRY_RADII = {0.25, 0.1, 0.05};
     private final TafbmOptions options;
     private final RingPlan.Pin pinRule;
 
@@ -113,15 +118,41 @@ public final class TafbmMorpher implements MorphStrategy {
         a = (Polygon) a.copy();
         b = (Polygon) b.copy();
         GeometryFactory f = a.getFactory();
-        RingPlan shell = ringPlan(a.getExteriorRing(), b.getExteriorRing(), b.getArea(), anchor,
-                a.getCentroid().getCoordinate(), "shell");
+        double radius = options.radiusFor(b.getArea());
+        Coordinate centre = a.getCentroid().getCoordinate();
+        RingPlan shell = ringPlan(a.getExteriorRing(), b.getExteriorRing(), radius, anchor, centre, "shell");
+        double used = radius;
+        if (!probesValid(shell)) {
+            // a match that folds the shell: match again with a smaller radius, so fewer b vertices reach for far
+            // a vertices (seen on NLS pair 417541109); keep the first whose probes are all simple
+            for (double factor : RETRY_RADII) {
+                RingPlan retry = ringPlan(a.getExteriorRing(), b.getExteriorRing(), radius * factor, anchor, centre,
+                        "shell");
+                if (probesValid(retry)) {
+                    shell = retry;
+                    used = radius * factor;
+                    break;
+                }
+            }
+        }
         List<RingPlan> matched = new ArrayList<>();
         List<TafbmPlan.ScaledHole> lonely = new ArrayList<>();
         matchHoles(f, a, b, matched, lonely);
-        return new TafbmPlan(a, b, shell, matched, lonely);
+        return new TafbmPlan(a, b, shell, matched, lonely, used);
     }
 
-    private RingPlan ringPlan(LinearRing ra, LinearRing rb, double areaB, Coordinate anchor, Coordinate centre,
+    /** Whether the shell's construction is simple at a few g (a cheap plan-time check; evaluate checks all). */
+    private static boolean probesValid(RingPlan plan) {
+        for (double g : PROBES) {
+            Coordinate[] c = plan.at(g);
+            if (c == null || (Validity.fastPath(c.length) && !Validity.isSimpleCcwRing(c))) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    private RingPlan ringPlan(LinearRing ra, LinearRing rb, double radius, Coordinate anchor, Coordinate centre,
             String what) {
         Coordinate[] ca = Rings.cleanCcw(ra);
         Coordinate[] cb = Rings.cleanCcw(rb);
@@ -133,7 +164,7 @@ public final class TafbmMorpher implements MorphStrategy {
             throw new MorphInputException("degenerate-generalized", "The generalized " + what
                     + " has fewer than 3 distinct non-collinear vertices");
         }
-        SideMatching m = new SideMatcher(options.radiusFor(areaB), options.angleTolerance()).match(ca, cb);
+        SideMatching m = new SideMatcher(radius, options.angleTolerance()).match(ca, cb);
         return RingPlan.of(m, anchor, pinRule, centre);
     }
 
@@ -173,18 +204,19 @@ public final class TafbmMorpher implements MorphStrategy {
             if (!usedA[i] && !usedB[j]) {
                 usedA[i] = true;
                 usedB[j] = true;
-                matched.add(ringPlan(a.getInteriorRingN(i), b.getInteriorRingN(j), hb[j].getArea(), null,
+                matched.add(ringPlan(a.getInteriorRingN(i), b.getInteriorRingN(j), options.radiusFor(hb[j].getArea()),
+                        null,
                         ha[i].getCentroid().getCoordinate(), "hole " + i));
             }
         }
         for (int i = 0; i < na; i++) {
             if (!usedA[i]) {
-                lonely.add(new TafbmPlan.ScaledHole(f, cw(a.getInteriorRingN(i)), true));
+                lonely.add(new TafbmPlan.ScaledHole(f, cw(a.getInteriorRingN(i)), true, b));
             }
         }
         for (int j = 0; j < nb; j++) {
             if (!usedB[j]) {
-                lonely.add(new TafbmPlan.ScaledHole(f, cw(b.getInteriorRingN(j)), false));
+                lonely.add(new TafbmPlan.ScaledHole(f, cw(b.getInteriorRingN(j)), false, a));
             }
         }
     }

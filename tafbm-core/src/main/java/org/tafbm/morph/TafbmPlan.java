@@ -20,17 +20,19 @@ import org.tafbm.internal.Validity;
  * <ul>
  *   <li>g = 1 gives a copy of a (its own vertices), g = 0 a copy of b.</li>
  *   <li>In between, the TAFBM construction ({@link org.tafbm.internal.RingPlan}) for the shell and each matched
- *       hole, and holes present on one side only scaled about their interior point by g (a's) or 1 − g (b's), so
- *       they appear or vanish continuously.</li>
+ *       hole, and holes present on one side only scaled by g (a's) or 1 − g (b's) about a point inside both the
+ *       hole and the other end's footprint (so a's courtyard vanishes into b's material and b's appears out of
+ *       a's), so they appear or vanish continuously.</li>
  *   <li>Every result is checked. Where the construction is not valid, a fallback gives a valid polygon and says
  *       so ({@link MorphResult#reason()}): {@code hole-shrunk} (a hole that would cross the shell or another
- *       hole is shrunk about its interior point until it fits), {@code hole-dropped} (no shrinking fitted),
+ *       hole is shrunk, about a point inside both it and the shell, to the largest size that fits),
+ *       {@code hole-dropped} (no part of the hole lies inside the shell),
  *       {@code invalid-intermediate} (the shell itself is not simple at this g: the nearer end, a for g ≥ ½ and
  *       b below, is returned).</li>
  * </ul>
  */
 public final class TafbmPlan implements MorphPlan {
-    private static final double[] SHRINK = {0.75, 0.5, 0.25, 0.1};
+    private static final int BISECTIONS = 10;
 
     private final Polygon a;
     private final Polygon b;
@@ -39,7 +41,11 @@ public final class TafbmPlan implements MorphPlan {
     private final RingPlan[] matchedHoles;
     private final ScaledHole[] lonelyHoles;
 
-    TafbmPlan(Polygon a, Polygon b, RingPlan shell, List<RingPlan> matchedHoles, List<ScaledHole> lonelyHoles) {
+    private final double matchRadius;
+
+    TafbmPlan(Polygon a, Polygon b, RingPlan shell, List<RingPlan> matchedHoles, List<ScaledHole> lonelyHoles,
+            double matchRadius) {
+        this.matchRadius = matchRadius;
         this.a = a;
         this.b = b;
         this.factory = a.getFactory();
@@ -61,6 +67,11 @@ public final class TafbmPlan implements MorphPlan {
     @Override
     public Optional<String> fallback() {
         return Optional.empty();
+    }
+
+    /** The match radius r the shell's segmentation used (smaller than the option's when the shell was matched again). */
+    public double matchRadius() {
+        return matchRadius;
     }
 
     /** Number of sides of the shell's plan (a's sides, split points and inserted b sides). */
@@ -136,29 +147,22 @@ public final class TafbmPlan implements MorphPlan {
     }
 
     /**
-     * Shrinks each hole that does not fit (crosses the shell or another hole, or is not simple) about its interior
-     * point, step by step, and drops it when nothing fits; holes are taken in order, each fitted against the shell
-     * and the holes already kept.
+     * Fits each hole that does not fit (it crosses the shell or another hole, or is not simple) by shrinking it
+     * about a point inside both the hole and the shell, to the largest factor that fits (bisection on the factor,
+     * so the shrunk hole changes little between neighbouring g); drops it when no part of it lies inside the
+     * shell. Holes are taken in order, each fitted against the shell and the holes already kept.
      */
     private MorphResult repairHoles(LinearRing shellRing, List<Coordinate[]> rings, double g) {
         Polygon shellOnly = factory.createPolygon(shellRing);
         List<LinearRing> kept = new ArrayList<>();
         boolean dropped = false;
         for (Coordinate[] ring : rings) {
-            Coordinate[] candidate = ring;
             LinearRing fitted = null;
-            if (candidate != null) {
-                Coordinate centre = ScaledHole.interiorPoint(factory, candidate);
-                if (fits(shellRing, kept, candidate)) {
-                    fitted = factory.createLinearRing(candidate);
+            if (ring != null) {
+                if (fits(shellRing, kept, ring)) {
+                    fitted = factory.createLinearRing(ring);
                 } else {
-                    for (double f : SHRINK) {
-                        Coordinate[] s = ScaledHole.scale(candidate, centre, f);
-                        if (fits(shellRing, kept, s)) {
-                            fitted = factory.createLinearRing(s);
-                            break;
-                        }
-                    }
+                    fitted = shrinkToFit(shellRing, shellOnly, kept, ring);
                 }
             }
             if (fitted == null) {
@@ -173,6 +177,31 @@ public final class TafbmPlan implements MorphPlan {
             dropped = true;
         }
         return MorphResult.fallback(p, g, dropped ? "hole-dropped" : "hole-shrunk");
+    }
+
+    private LinearRing shrinkToFit(LinearRing shellRing, Polygon shellOnly, List<LinearRing> kept, Coordinate[] ring) {
+        Polygon hole = factory.createPolygon(ring);
+        if (!hole.isValid()) {
+            return null;
+        }
+        Coordinate centre = ScaledHole.centre(hole, shellOnly);
+        if (centre == null) {
+            return null;
+        }
+        double lo = 0;
+        double hi = 1;
+        Coordinate[] best = null;
+        for (int k = 0; k < BISECTIONS; k++) {
+            double f = (lo + hi) / 2;
+            Coordinate[] s = ScaledHole.scale(ring, centre, f);
+            if (fits(shellRing, kept, s)) {
+                lo = f;
+                best = s;
+            } else {
+                hi = f;
+            }
+        }
+        return best == null ? null : factory.createLinearRing(best);
     }
 
     private boolean fits(LinearRing shellRing, List<LinearRing> kept, Coordinate[] hole) {
@@ -203,19 +232,32 @@ public final class TafbmPlan implements MorphPlan {
         private final Coordinate centre;
         private final boolean ofA;
 
-        ScaledHole(GeometryFactory f, Coordinate[] closedCw, boolean ofA) {
+        /**
+         * @param other the polygon at the other end: the hole grows from (or shrinks to) a point inside both the
+         *     hole and the other end's polygon where there is one, so it starts or ends inside material
+         */
+        ScaledHole(GeometryFactory f, Coordinate[] closedCw, boolean ofA, Polygon other) {
             this.ring = closedCw;
-            this.centre = interiorPoint(f, closedCw);
+            Coordinate c = centre(f.createPolygon(closedCw), other);
+            this.centre = c != null ? c : f.createPolygon(closedCw).getInteriorPoint().getCoordinate();
             this.ofA = ofA;
+        }
+
+        /** An interior point of the largest part of hole ∩ region, or null when they do not overlap. */
+        static Coordinate centre(Polygon hole, Polygon region) {
+            org.locationtech.jts.geom.Geometry common = hole.intersection(region);
+            org.locationtech.jts.geom.Geometry largest = null;
+            for (int i = 0; i < common.getNumGeometries(); i++) {
+                org.locationtech.jts.geom.Geometry part = common.getGeometryN(i);
+                if (part.getArea() > 0 && (largest == null || part.getArea() > largest.getArea())) {
+                    largest = part;
+                }
+            }
+            return largest == null ? null : largest.getInteriorPoint().getCoordinate();
         }
 
         Coordinate[] at(double g) {
             return scale(ring, centre, ofA ? g : 1 - g);
-        }
-
-        static Coordinate interiorPoint(GeometryFactory f, Coordinate[] closed) {
-            Polygon p = f.createPolygon(closed);
-            return p.getInteriorPoint().getCoordinate();
         }
 
         static Coordinate[] scale(Coordinate[] ring, Coordinate c, double f) {
