@@ -47,13 +47,13 @@ public final class InputChecks {
                         "The " + role + " polygon has a non-finite coordinate (" + c.x + " " + c.y + ")");
             }
         }
-        if (p.getArea() <= 0) {
-            throw new MorphInputException("zero-area-" + role, "The " + role + " polygon has zero area");
-        }
         TopologyValidationError err = new IsValidOp(p).getValidationError();
         if (err != null) {
             throw new MorphInputException("invalid-" + role,
                     "The " + role + " polygon is invalid: " + err.getMessage() + " at " + err.getCoordinate());
+        }
+        if (p.getArea() <= 0) {
+            throw new MorphInputException("zero-area-" + role, "The " + role + " polygon has zero area");
         }
         return p;
     }

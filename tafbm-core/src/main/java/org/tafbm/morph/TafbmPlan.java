@@ -126,8 +126,13 @@ public final class TafbmPlan implements MorphPlan {
             }
             rings.add(c == null ? null : reversed(c));
         }
+        List<Coordinate> centres = new ArrayList<>(holes);
+        for (int i = 0; i < matchedHoles.length; i++) {
+            centres.add(null);
+        }
         for (ScaledHole h : lonelyHoles) {
             rings.add(h.at(g));
+            centres.add(h.centre);
         }
         if (!broken) {
             Polygon p = polygon(shellRing, rings);
@@ -135,7 +140,7 @@ public final class TafbmPlan implements MorphPlan {
                 return MorphResult.ok(p, g);
             }
         }
-        return repairHoles(shellRing, rings, g);
+        return repairHoles(shellRing, rings, centres, g);
     }
 
     private boolean shellValid(Coordinate[] outer) {
@@ -152,17 +157,19 @@ public final class TafbmPlan implements MorphPlan {
      * so the shrunk hole changes little between neighbouring g); drops it when no part of it lies inside the
      * shell. Holes are taken in order, each fitted against the shell and the holes already kept.
      */
-    private MorphResult repairHoles(LinearRing shellRing, List<Coordinate[]> rings, double g) {
+    private MorphResult repairHoles(LinearRing shellRing, List<Coordinate[]> rings, List<Coordinate> centres,
+            double g) {
         Polygon shellOnly = factory.createPolygon(shellRing);
         List<LinearRing> kept = new ArrayList<>();
         boolean dropped = false;
-        for (Coordinate[] ring : rings) {
+        for (int i = 0; i < rings.size(); i++) {
+            Coordinate[] ring = rings.get(i);
             LinearRing fitted = null;
             if (ring != null) {
                 if (fits(shellRing, kept, ring)) {
                     fitted = factory.createLinearRing(ring);
                 } else {
-                    fitted = shrinkToFit(shellRing, shellOnly, kept, ring);
+                    fitted = shrinkToFit(shellRing, shellOnly, kept, ring, centres.get(i));
                 }
             }
             if (fitted == null) {
@@ -179,12 +186,18 @@ public final class TafbmPlan implements MorphPlan {
         return MorphResult.fallback(p, g, dropped ? "hole-dropped" : "hole-shrunk");
     }
 
-    private LinearRing shrinkToFit(LinearRing shellRing, Polygon shellOnly, List<LinearRing> kept, Coordinate[] ring) {
+    /**
+     * @param fixedCentre the point a one-sided hole is scaled about, so the shrunk hole stays in step with the
+     *     regular one (no jump where the fallback switches on); null for a matched hole
+     */
+    private LinearRing shrinkToFit(LinearRing shellRing, Polygon shellOnly, List<LinearRing> kept, Coordinate[] ring,
+            Coordinate fixedCentre) {
         Polygon hole = factory.createPolygon(ring);
         if (!hole.isValid()) {
             return null;
         }
-        Coordinate centre = ScaledHole.centre(hole, shellOnly);
+        Coordinate centre = fixedCentre != null && shellOnly.getFactory().createPoint(fixedCentre).within(shellOnly)
+                ? fixedCentre : ScaledHole.centre(hole, shellOnly);
         if (centre == null) {
             return null;
         }
@@ -229,7 +242,7 @@ public final class TafbmPlan implements MorphPlan {
     /** A hole on one side only: scaled about its interior point by g (a's hole) or 1 − g (b's hole). */
     static final class ScaledHole {
         private final Coordinate[] ring;
-        private final Coordinate centre;
+        final Coordinate centre;
         private final boolean ofA;
 
         /**

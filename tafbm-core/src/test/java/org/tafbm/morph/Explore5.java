@@ -15,6 +15,10 @@ public final class Explore5 {
         Coordinate[] cb = Rings.cleanCcw(p.generalized().getInteriorRingN(0));
         SideMatching m = SideMatcher.match(ca, cb, 0.5 * Math.sqrt(Math.abs(Rings.signedArea(cb))), 20);
         RingPlan rp = RingPlan.of(m, null, RingPlan.Pin.CENTRE, ca[0]);
+        for (int j = 0; j <= m.sizeB(); j++) System.out.print(m.split(j) + " ");
+        System.out.println(" na=" + m.sizeA() + " nb=" + m.sizeB());
+        for (int i = 0; i < m.sizeA(); i++) System.out.println(i + " " + m.vertexA(i) + " subset=" + m.subsetOf(i) + " hom=" + m.isHomogeneous(i) + " ins=" + m.isInserted(i));
+        for (int j = 0; j < m.sizeB(); j++) System.out.println("b" + j + " " + m.vertexB(j));
         for (double g : new double[] {1e-12, 1e-9, 1e-6, 1e-3}) {
             Coordinate[] r = rp.at(g);
             System.out.println(g + " " + (r == null ? "null" : Validity.isSimpleCcwRing(r) + " " + p.detailed().getFactory().createLineString(r)));

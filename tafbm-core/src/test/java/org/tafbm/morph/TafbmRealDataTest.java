@@ -1,0 +1,211 @@
+package org.tafbm.morph;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.TreeMap;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.locationtech.jts.algorithm.distance.DiscreteHausdorffDistance;
+import org.locationtech.jts.geom.Polygon;
+import org.locationtech.jts.operation.valid.IsValidOp;
+import org.tafbm.testdata.NlsPairs;
+import org.tafbm.testdata.Shapes;
+
+/**
+ * TAFBM on every one of the 574 real NLS Helsinki 1:50k pairs (data/nls-helsinki), at g = 0, 0.01, …, 1.
+ * The sweep runs once; each test reads what it needs from it.
+ */
+class TafbmRealDataTest {
+    private static final int STEPS = 100;
+    private static final List<Sweep> SWEEPS = new ArrayList<>();
+
+    /** One pair's results at every g. */
+    record Sweep(NlsPairs.Pair pair, TafbmPlan plan, MorphResult[] results) {
+    }
+
+    @BeforeAll
+    static void sweep() {
+        TafbmMorpher morpher = new TafbmMorpher();
+        for (NlsPairs.Pair p : NlsPairs.all()) {
+            TafbmPlan plan = morpher.plan(p.detailed(), p.generalized());
+            MorphResult[] r = new MorphResult[STEPS + 1];
+            for (int k = 0; k <= STEPS; k++) {
+                r[k] = plan.evaluate(k / (double) STEPS);
+            }
+            SWEEPS.add(new Sweep(p, plan, r));
+        }
+    }
+
+    @Test
+    void everyPairPlansAndTheSweepCoversTheWholeSet() {
+        assertThat(SWEEPS).hasSize(574);
+    }
+
+    @Test
+    void everyResultIsAValidPolygon() {
+        List<String> invalid = new ArrayList<>();
+        for (Sweep s : SWEEPS) {
+            for (MorphResult r : s.results()) {
+                if (!IsValidOp.isValid(r.geometry()) || r.geometry().isEmpty()) {
+                    invalid.add(s.pair().id() + " at g=" + r.g());
+                }
+            }
+        }
+        assertThat(invalid).isEmpty();
+    }
+
+    @Test
+    void endsAreExact() {
+        for (Sweep s : SWEEPS) {
+            assertThat(s.results()[STEPS].geometry().equalsExact(s.pair().detailed())).as(s.pair().id()).isTrue();
+            assertThat(s.results()[0].geometry().equalsExact(s.pair().generalized())).as(s.pair().id()).isTrue();
+        }
+    }
+
+    /** The construction itself converges to both ends, not only the special cases at g = 0 and 1. */
+    @Test
+    void constructionConvergesToBothEnds() {
+        for (Sweep s : SWEEPS) {
+            double size = Math.sqrt(s.pair().generalized().getArea());
+            Polygon nearB = s.plan().at(1e-12);
+            Polygon nearA = s.plan().at(1 - 1e-12);
+            assertThat(DiscreteHausdorffDistance.distance(nearB, s.pair().generalized()))
+                    .as(s.pair().id()).isLessThanOrEqualTo(1e-9 * size);
+            assertThat(DiscreteHausdorffDistance.distance(nearA, s.pair().detailed()))
+                    .as(s.pair().id()).isLessThanOrEqualTo(1e-9 * size);
+        }
+    }
+
+    /** 174 pairs have both ends rectilinear (every corner within 1° of 90°): so is every intermediate. */
+    @Test
+    void rightAnglesAreKeptOnRectilinearPairs() {
+        int pairs = 0;
+        double worst = 0;
+        String where = "";
+        for (Sweep s : SWEEPS) {
+            if (!Shapes.isRectilinear(s.pair().detailed(), 1) || !Shapes.isRectilinear(s.pair().generalized(), 1)) {
+                continue;
+            }
+            pairs++;
+            for (MorphResult r : s.results()) {
+                double d = Shapes.maxCornerDeviation(r.geometry(), 0);
+                if (d > worst) {
+                    worst = d;
+                    where = s.pair().id() + " at g=" + r.g();
+                }
+            }
+        }
+        assertThat(pairs).isEqualTo(174);
+        assertThat(worst).as(where).isLessThanOrEqualTo(1.0);
+    }
+
+    /**
+     * Every intermediate side has the direction of a side of a turned by at most δ, or the direction of a side of b
+     * (a b side that grows where its subset had no homogeneous side).
+     */
+    @Test
+    void sideDirectionsComeFromTheirSides() {
+        double delta = TafbmOptions.DEFAULT_ANGLE_TOLERANCE;
+        for (Sweep s : SWEEPS) {
+            List<Double> da = new ArrayList<>();
+            List<Double> db = new ArrayList<>();
+            for (int r = 0; r <= s.pair().detailed().getNumInteriorRing(); r++) {
+                da.addAll(Shapes.directions(r == 0 ? s.pair().detailed().getExteriorRing()
+                        : s.pair().detailed().getInteriorRingN(r - 1), 0));
+            }
+            for (int r = 0; r <= s.pair().generalized().getNumInteriorRing(); r++) {
+                db.addAll(Shapes.directions(r == 0 ? s.pair().generalized().getExteriorRing()
+                        : s.pair().generalized().getInteriorRingN(r - 1), 0));
+            }
+            for (MorphResult r : s.results()) {
+                if (r.isFallback()) {
+                    continue; // a shrunk hole keeps its directions too, but is checked by the validity test
+                }
+                Polygon p = r.geometry();
+                for (int k = 0; k <= p.getNumInteriorRing(); k++) {
+                    for (double d : Shapes.directions(k == 0 ? p.getExteriorRing() : p.getInteriorRingN(k - 1),
+                            1e-6)) {
+                        boolean fromA = da.stream().anyMatch(x -> Shapes.lineAngle(x, d) <= delta + 1e-9);
+                        boolean fromB = db.stream().anyMatch(x -> Shapes.lineAngle(x, d) <= 1e-6);
+                        assertThat(fromA || fromB).as(s.pair().id() + " at g=" + r.g()).isTrue();
+                    }
+                }
+            }
+        }
+    }
+
+    /**
+     * No jumps: between neighbouring g the shapes move by a small multiple of 0.01 × Hausdorff(a, b), measured as
+     * the Hausdorff distance between the polygons as regions (a courtyard born as a point is not a jump). Where a
+     * courtyard exists on one side only, it grows or shrinks steadily over the whole range, so there the step is
+     * measured against the larger of Hausdorff(a, b) and that courtyard's extent (its envelope's diagonal): on pair
+     * 417551080 a's courtyard is open to the outside and b's is closed, so Hausdorff(a, b) is only 4.8 m while b's
+     * courtyard, about 100 m across, has to grow from a point.
+     */
+    @Test
+    void morphIsContinuous() {
+        double worst = 0;
+        String where = "";
+        for (Sweep s : SWEEPS) {
+            double hab = Shapes.regionHausdorff(s.pair().detailed(), s.pair().generalized(), SPACING);
+            if (hab < 1e-6) {
+                continue; // a and b are the same shape (23 pairs): nothing to move
+            }
+            if (s.plan().unmatchedHoles() > 0) {
+                hab = Math.max(hab, largestHole(s.pair().detailed()));
+                hab = Math.max(hab, largestHole(s.pair().generalized()));
+            }
+            for (int k = 0; k < STEPS; k++) {
+                double jump = Shapes.regionHausdorff(s.results()[k].geometry(), s.results()[k + 1].geometry(),
+                        SPACING);
+                double ratio = jump / (0.01 * hab);
+                if (ratio > worst) {
+                    worst = ratio;
+                    where = s.pair().id() + " at g=" + k / (double) STEPS;
+                }
+            }
+        }
+        assertThat(worst).as(where).isLessThanOrEqualTo(MAX_JUMP_RATIO);
+    }
+
+    private static final double SPACING = 1.0;
+
+    private static double largestHole(Polygon p) {
+        double d = 0;
+        for (int i = 0; i < p.getNumInteriorRing(); i++) {
+            org.locationtech.jts.geom.Envelope e = p.getInteriorRingN(i).getEnvelopeInternal();
+            d = Math.max(d, Math.hypot(e.getWidth(), e.getHeight()));
+        }
+        return d;
+    }
+
+    /** The largest jump measured on the NLS set, as a multiple of 0.01 × Hausdorff(a, b); see the issue note. */
+    static final double MAX_JUMP_RATIO = 8.0;
+
+    /**
+     * Fallbacks on the real set: counted, and all of one kind (a courtyard whose topology differs between a and b:
+     * open in a, closed in b, or the other way round), never the shell.
+     */
+    @Test
+    void fallbacksAreCountedAndOnlyShrinkHoles() {
+        Map<String, Integer> reasons = new TreeMap<>();
+        int pairs = 0;
+        for (Sweep s : SWEEPS) {
+            boolean any = false;
+            for (MorphResult r : s.results()) {
+                if (r.isFallback()) {
+                    reasons.merge(r.reason(), 1, Integer::sum);
+                    any = true;
+                }
+            }
+            pairs += any ? 1 : 0;
+        }
+        int total = reasons.values().stream().mapToInt(Integer::intValue).sum();
+        assertThat(reasons.keySet()).containsOnly("hole-shrunk");
+        assertThat(total).as("fallbacks of 574 × 101 results, " + reasons).isLessThanOrEqualTo(163);
+        assertThat(pairs).isLessThanOrEqualTo(4);
+    }
+}
