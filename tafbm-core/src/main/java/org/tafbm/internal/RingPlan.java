@@ -19,7 +19,8 @@ import org.tafbm.morph.SideInterpolation;
  *   <li><b>Rotation.</b> A side's direction turns from its a direction (g = 1) to its target (g = 0) by
  *       normalized linear interpolation of the two unit vectors: homogeneous sides turn to their b side's
  *       direction (by at most δ); heterogeneous sides turn by their subset's mean rotation (the length-weighted
- *       rotation of its homogeneous sides, else the ring's), so sides that turn alike keep their angles exactly
+ *       rotation of its homogeneous sides, else the ring's, else the rings' dominant rotation of
+ *       {@link org.tafbm.matching.SideMatcher#dominantRotation}), so sides that turn alike keep their angles exactly
  *       and a right angle stays right.</li>
  *   <li><b>Subsets with no homogeneous side</b> (a staircase that b replaces by a diagonal, a cut-off corner)
  *       and empty subsets: all their sides are heterogeneous, and b's side is inserted in the middle of the
@@ -142,7 +143,7 @@ public final class RingPlan {
                 weightAll += len[i];
             }
         }
-        rhoAll = weightAll > 0 ? rhoAll / weightAll : 0;
+        rhoAll = weightAll > 0 ? rhoAll / weightAll : m.rotation();
         Builder k = new Builder();
         int[] planIndexOfA = new int[na];
         for (int j = 0; j < nb; j++) {

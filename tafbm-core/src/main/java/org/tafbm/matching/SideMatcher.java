@@ -28,6 +28,10 @@ import org.locationtech.jts.index.strtree.STRtree;
  *       a, and the morph grows it from nothing.</li>
  * </ul>
  *
+ * <p>Classification (eq. 7, 8) compares a side's direction, turned by the rings' dominant rotation
+ * ({@link #dominantRotation}), with its b side's, so a b that is turned against a by more than δ still finds its
+ * homogeneous sides.
+ *
  * <p>Rings are open (no closing point), counter-clockwise, without repeated points (as
  * {@link org.tafbm.internal.Rings#cleanCcw} gives them). Cost: O(N_a + N_b log N_a) for the nearest vertices
  * (STR-tree above a few hundred vertex pairs, plain scan below), plus the boundary projections of re-placed
@@ -225,6 +229,7 @@ public final class SideMatcher {
         }
         int[] subset = new int[na];
         boolean[] hom = new boolean[na];
+        double rotation = dominantRotation(a, bv);
         for (int j = 0; j < m; j++) {
             int end = j + 1 < m ? split[j + 1] : na;
             double beta = Math.atan2(bv[(j + 1) % m].y - bv[j].y, bv[(j + 1) % m].x - bv[j].x);
@@ -233,10 +238,48 @@ public final class SideMatcher {
                 Coordinate p = a[src[i]];
                 Coordinate q = a[(src[i] + 1) % n];
                 double alpha = Math.atan2(q.y - p.y, q.x - p.x);
-                hom[i] = Math.abs(wrap(alpha - beta)) <= angleTolerance; // eq. 7
+                hom[i] = Math.abs(wrap(alpha + rotation - beta)) <= angleTolerance; // eq. 7, after rotation
             }
         }
-        return new SideMatching(av, src, ins, bv, j0, split, subset, hom);
+        return new SideMatching(av, src, ins, bv, j0, split, subset, hom, rotation);
+    }
+
+    /** How strongly a ring must be four-fold oriented (|Σ l·e^{4iθ}| / Σ l) to have a dominant orientation. */
+    static final double ORIENTED = 0.8;
+
+    /**
+     * The rotation from a to b of two mostly rectilinear rings: the difference of their dominant orientations
+     * modulo 90° (each the length-weighted mean of 4θ over the sides, divided by 4), in (−45°, 45°]; 0 when either
+     * ring is not mostly rectilinear. Comparing a's sides with b's after this rotation keeps the homogeneous test of
+     * eq. 7 meaningful when b is turned against a by more than δ (another source, a re-squared generalization).
+     */
+    public static double dominantRotation(Coordinate[] a, Coordinate[] b) {
+        double[] oa = orientation(a);
+        double[] ob = orientation(b);
+        if (oa[1] < ORIENTED || ob[1] < ORIENTED) {
+            return 0;
+        }
+        double d = ob[0] - oa[0];
+        double q = Math.PI / 2;
+        d = d - q * Math.rint(d / q);
+        return d;
+    }
+
+    /** {dominant orientation in radians modulo 90°, strength in [0, 1]}. */
+    private static double[] orientation(Coordinate[] r) {
+        double c = 0;
+        double s = 0;
+        double total = 0;
+        for (int i = 0; i < r.length; i++) {
+            Coordinate p = r[i];
+            Coordinate q = r[(i + 1) % r.length];
+            double l = p.distance(q);
+            double t = 4 * Math.atan2(q.y - p.y, q.x - p.x);
+            c += l * Math.cos(t);
+            s += l * Math.sin(t);
+            total += l;
+        }
+        return new double[] {Math.atan2(s, c) / 4, total > 0 ? Math.hypot(c, s) / total : 0};
     }
 
     /** An angle wrapped into (−π, π]. */

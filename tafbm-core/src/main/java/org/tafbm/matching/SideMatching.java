@@ -22,9 +22,11 @@ public final class SideMatching {
     private final int[] subset;
     private final boolean[] homogeneous;
     private final int bStart;
+    private final double rotation;
 
     SideMatching(Coordinate[] a, int[] aSource, boolean[] inserted, Coordinate[] b, int bStart, int[] split,
-            int[] subset, boolean[] homogeneous) {
+            int[] subset, boolean[] homogeneous, double rotation) {
+        this.rotation = rotation;
         this.a = a;
         this.aSource = aSource;
         this.inserted = inserted;
@@ -33,6 +35,14 @@ public final class SideMatching {
         this.split = split;
         this.subset = subset;
         this.homogeneous = homogeneous;
+    }
+
+    /**
+     * The rotation from a to b (radians) that the classification allowed for: the difference of the rings'
+     * dominant orientations for mostly rectilinear rings, else 0 ({@link SideMatcher#dominantRotation}).
+     */
+    public double rotation() {
+        return rotation;
     }
 
     /** Number of vertices (= sides) of a, split points included. */
