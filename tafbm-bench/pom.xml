@@ -6,7 +6,83 @@
   <parent><groupId>org.tafbm</groupId><artifactId>tafbm-parent</artifactId><version>0.1.0-SNAPSHOT</version></parent>
   <artifactId>tafbm-bench</artifactId>
   <name>tafbm-bench</name>
+  <description>JMH benchmarks of TAFBM (plan, evaluate, scaling) against a copy floor, the linear baseline and
+    JTS simplification; built into target/benchmarks.jar (java -jar tafbm-bench/target/benchmarks.jar).</description>
+
+  <properties>
+    <!-- the benchmarks jar is never deployed or installed as a library -->
+    <maven.deploy.skip>true</maven.deploy.skip>
+  </properties>
+
   <dependencies>
     <dependency><groupId>org.tafbm</groupId><artifactId>tafbm-core</artifactId></dependency>
+    <dependency><groupId>org.locationtech.jts</groupId><artifactId>jts-core</artifactId></dependency>
+    <dependency><groupId>org.locationtech.jts.io</groupId><artifactId>jts-io-common</artifactId></dependency>
+    <dependency><groupId>org.openjdk.jmh</groupId><artifactId>jmh-core</artifactId></dependency>
+    <!-- the standard JMH archetype layout: the annotation processor generates the benchmark stubs and
+         META-INF/BenchmarkList at compile time; it is not needed at run time -->
+    <dependency><groupId>org.openjdk.jmh</groupId><artifactId>jmh-generator-annprocess</artifactId><scope>provided</scope></dependency>
   </dependencies>
+
+  <build>
+    <resources>
+      <resource><directory>src/main/resources</directory></resource>
+      <!-- the bundled NLS pairs travel inside benchmarks.jar as /nls-helsinki/pairs-50k.csv, with their
+           attribution; the GeoPackage is not needed here -->
+      <resource>
+        <directory>${project.basedir}/../data/nls-helsinki</directory>
+        <targetPath>nls-helsinki</targetPath>
+        <includes><include>pairs-50k.csv</include><include>ATTRIBUTION.md</include></includes>
+      </resource>
+    </resources>
+    <plugins>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId><artifactId>maven-compiler-plugin</artifactId>
+        <configuration>
+          <annotationProcessorPaths>
+            <path>
+              <groupId>org.openjdk.jmh</groupId><artifactId>jmh-generator-annprocess</artifactId>
+              <version>${jmh.version}</version>
+            </path>
+          </annotationProcessorPaths>
+        </configuration>
+      </plugin>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId><artifactId>maven-shade-plugin</artifactId>
+        <executions>
+          <execution>
+            <phase>package</phase>
+            <goals><goal>shade</goal></goals>
+            <configuration>
+              <finalName>benchmarks</finalName>
+              <createDependencyReducedPom>false</createDependencyReducedPom>
+              <transformers>
+                <transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
+                  <mainClass>org.openjdk.jmh.Main</mainClass>
+                </transformer>
+                <transformer implementation="org.apache.maven.plugins.shade.resource.ServicesResourceTransformer"/>
+                <transformer implementation="org.apache.maven.plugins.shade.resource.AppendingTransformer">
+                  <resource>META-INF/BenchmarkList</resource>
+                </transformer>
+                <transformer implementation="org.apache.maven.plugins.shade.resource.AppendingTransformer">
+                  <resource>META-INF/CompilerHints</resource>
+                </transformer>
+              </transformers>
+              <filters>
+                <filter>
+                  <!-- signatures of signed dependencies do not hold for the merged jar -->
+                  <artifact>*:*</artifact>
+                  <excludes>
+                    <exclude>META-INF/*.SF</exclude>
+                    <exclude>META-INF/*.DSA</exclude>
+                    <exclude>META-INF/*.RSA</exclude>
+                  </excludes>
+                </filter>
+              </filters>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+    </plugins>
+  </build>
 </project>

@@ -1,0 +1,230 @@
+package org.tafbm.bench;
+
+import java.util.concurrent.TimeUnit;
+import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.CoordinateSequence;
+import org.locationtech.jts.geom.Geometry;
+import org.locationtech.jts.geom.GeometryFactory;
+import org.locationtech.jts.geom.LinearRing;
+import org.locationtech.jts.geom.Polygon;
+import org.locationtech.jts.simplify.DouglasPeuckerSimplifier;
+import org.openjdk.jmh.annotations.Benchmark;
+import org.openjdk.jmh.annotations.BenchmarkMode;
+import org.openjdk.jmh.annotations.Fork;
+import org.openjdk.jmh.annotations.Level;
+import org.openjdk.jmh.annotations.Measurement;
+import org.openjdk.jmh.annotations.Mode;
+import org.openjdk.jmh.annotations.OutputTimeUnit;
+import org.openjdk.jmh.annotations.Param;
+import org.openjdk.jmh.annotations.Scope;
+import org.openjdk.jmh.annotations.Setup;
+import org.openjdk.jmh.annotations.State;
+import org.openjdk.jmh.annotations.Warmup;
+import org.tafbm.bench.internal.NlsPairs;
+import org.tafbm.morph.MorphPlan;
+import org.tafbm.morph.MorphStrategy;
+import org.tafbm.morph.TafbmMorpher;
+
+/**
+ * Plan and evaluate costs on the bundled NLS Helsinki 1:50k pairs and the tiled scale series
+ * ({@link NlsPairs#tiled(int)}: 1,000, 10,000 and 100,000 pairs, the real set repeated on a grid).
+ *
+ * <p>Every benchmark handles <em>one</em> footprint (or pair) per operation, cycling through the set, so each
+ * score is the cost per footprint in ns and the set is walked as a renderer walks its features. The g of each
+ * evaluation cycles through 0.05, 0.10, ..., 0.95 on its own counter (19 values: no count in the series is a
+ * multiple of 19, so every footprint meets every g), which the JIT cannot fold.
+ *
+ * <ul>
+ *   <li>{@link #plan}: {@code new TafbmMorpher().plan(a, b)} of one pair.</li>
+ *   <li>{@link #at}: a prepared TAFBM plan evaluated at g.</li>
+ *   <li>{@link #copyFloor}: a's coordinates copied into a new JTS polygon, the least any morph has to do.</li>
+ *   <li>{@link #linearAt}: the linear vertex interpolation baseline's prepared plan at the same g.</li>
+ *   <li>{@link #simplify}: JTS Douglas-Peucker on a with a 2 m tolerance (roughly 1:50k: 0.04 mm on paper),
+ *       for scale: the usual on-the-fly generalization a renderer might do instead of morphing.</li>
+ * </ul>
+ *
+ * <p>All data is deterministic (built in {@code @Setup(Level.Trial)}); results are returned to JMH so nothing
+ * is dead code.
+ */
+@BenchmarkMode(Mode.AverageTime)
+@OutputTimeUnit(TimeUnit.NANOSECONDS)
+@Warmup(iterations = 3, time = 2)
+@Measurement(iterations = 5, time = 2)
+@Fork(value = 1, jvmArgsAppend = {"-Xms3g", "-Xmx3g"})
+public class MorphBenchmark {
+    /** The g sweep: 0.05 to 0.95 in steps of 0.05. */
+    static final double[] SWEEP = sweep();
+
+    /** Douglas-Peucker tolerance in metres for {@link #simplify}. */
+    static final double SIMPLIFY_TOLERANCE = 2.0;
+
+    private static double[] sweep() {
+        double[] g = new double[19];
+        for (int i = 0; i < g.length; i++) {
+            g[i] = (i + 1) * 0.05;
+        }
+        return g;
+    }
+
+    /** A cursor over a set of n items and over the g sweep. One per thread (the benchmarks are single threaded). */
+    abstract static class Cursor {
+        private int item;
+        private int step;
+
+        final int nextItem(int n) {
+            int i = item;
+            item = i + 1 == n ? 0 : i + 1;
+            return i;
+        }
+
+        final double nextG() {
+            int s = step;
+            step = s + 1 == SWEEP.length ? 0 : s + 1;
+            return SWEEP[s];
+        }
+    }
+
+    /** The pairs of the scale series, unplanned: input of {@link #plan}. */
+    @State(Scope.Thread)
+    public static class Pairs extends Cursor {
+        @Param({"1000", "10000", "100000"})
+        public int pairs;
+
+        Polygon[] detailed;
+        Polygon[] generalized;
+
+        @Setup(Level.Trial)
+        public void setUp() {
+            NlsPairs.Pair[] p = NlsPairs.tiled(pairs);
+            detailed = new Polygon[p.length];
+            generalized = new Polygon[p.length];
+            for (int i = 0; i < p.length; i++) {
+                detailed[i] = p[i].detailed();
+                generalized[i] = p[i].generalized();
+            }
+        }
+    }
+
+    /** The detailed footprints a of the series: input of {@link #copyFloor} and {@link #simplify}. */
+    @State(Scope.Thread)
+    public static class Footprints extends Cursor {
+        @Param({"1000", "10000"})
+        public int pairs;
+
+        Polygon[] detailed;
+
+        @Setup(Level.Trial)
+        public void setUp() {
+            NlsPairs.Pair[] p = NlsPairs.tiled(pairs);
+            detailed = new Polygon[p.length];
+            for (int i = 0; i < p.length; i++) {
+                detailed[i] = p[i].detailed();
+            }
+        }
+    }
+
+    /** Prepared plans of one strategy for the whole series. */
+    abstract static class Plans extends Cursor {
+        MorphPlan[] plans;
+
+        final void prepare(MorphStrategy strategy, int pairs) {
+            NlsPairs.Pair[] p = NlsPairs.tiled(pairs);
+            plans = new MorphPlan[p.length];
+            for (int i = 0; i < p.length; i++) {
+                plans[i] = strategy.plan(p[i].detailed(), p[i].generalized());
+            }
+        }
+    }
+
+    /** Prepared TAFBM plans: input of {@link #at}. */
+    @State(Scope.Thread)
+    public static class TafbmPlans extends Plans {
+        @Param({"1000", "10000"})
+        public int pairs;
+
+        @Setup(Level.Trial)
+        public void setUp() {
+            prepare(new TafbmMorpher(), pairs);
+        }
+    }
+
+    /** Prepared linear-interpolation plans: input of {@link #linearAt}. */
+    @State(Scope.Thread)
+    public static class LinearPlans extends Plans {
+        @Param({"1000", "10000"})
+        public int pairs;
+
+        @Setup(Level.Trial)
+        public void setUp() {
+            prepare(baseline(), pairs);
+        }
+    }
+
+    // TODO(issue 5): replace with new org.tafbm.morph.LinearMorpher() once it is merged into main; looked up by
+    // name until then so this module compiles against a core without it
+    static MorphStrategy baseline() {
+        try {
+            return (MorphStrategy) Class.forName("org.tafbm.morph.LinearMorpher").getConstructor().newInstance();
+        } catch (ReflectiveOperationException e) {
+            throw new IllegalStateException("org.tafbm.morph.LinearMorpher is not on the class path", e);
+        }
+    }
+
+    /** The TAFBM plan of one pair. Score: ns per pair. */
+    @Benchmark
+    public MorphPlan plan(Pairs s) {
+        int i = s.nextItem(s.detailed.length);
+        return new TafbmMorpher().plan(s.detailed[i], s.generalized[i]);
+    }
+
+    /** A prepared TAFBM plan at g. Score: ns per footprint. */
+    @Benchmark
+    public Polygon at(TafbmPlans s) {
+        return s.plans[s.nextItem(s.plans.length)].at(s.nextG());
+    }
+
+    /** a's coordinates into a new polygon. Score: ns per footprint. */
+    @Benchmark
+    public Polygon copyFloor(Footprints s) {
+        return copy(s.detailed[s.nextItem(s.detailed.length)]);
+    }
+
+    /** A prepared linear-interpolation plan at g. Score: ns per footprint. */
+    @Benchmark
+    public Polygon linearAt(LinearPlans s) {
+        return s.plans[s.nextItem(s.plans.length)].at(s.nextG());
+    }
+
+    /** Douglas-Peucker on a at {@value #SIMPLIFY_TOLERANCE} m. Score: ns per footprint. */
+    @Benchmark
+    public Geometry simplify(Footprints s) {
+        return DouglasPeuckerSimplifier.simplify(s.detailed[s.nextItem(s.detailed.length)], SIMPLIFY_TOLERANCE);
+    }
+
+    /**
+     * A new polygon with new coordinates equal to a's: one Coordinate per vertex, one array per ring, one ring
+     * object per ring and the polygon, which is what every morph result costs at least (TAFBM's at(g) likewise
+     * builds a fresh Coordinate[] and hands it to the factory, which wraps it without copying).
+     */
+    static Polygon copy(Polygon a) {
+        GeometryFactory f = a.getFactory();
+        LinearRing shell = f.createLinearRing(copy(a.getExteriorRing().getCoordinateSequence()));
+        int holes = a.getNumInteriorRing();
+        if (holes == 0) {
+            return f.createPolygon(shell);
+        }
+        LinearRing[] h = new LinearRing[holes];
+        for (int k = 0; k < holes; k++) {
+            h[k] = f.createLinearRing(copy(a.getInteriorRingN(k).getCoordinateSequence()));
+        }
+        return f.createPolygon(shell, h);
+    }
+
+    private static Coordinate[] copy(CoordinateSequence seq) {
+        Coordinate[] c = new Coordinate[seq.size()];
+        for (int i = 0; i < c.length; i++) {
+            c[i] = new Coordinate(seq.getX(i), seq.getY(i));
+        }
+        return c;
+    }
+}

@@ -1,0 +1,706 @@
+package org.tafbm.bench;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.LinkedHashMap;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Optional;
+import java.util.Set;
+import java.util.TreeSet;
+import org.locationtech.jts.geom.Polygon;
+import org.tafbm.bench.internal.Crenellation;
+import org.tafbm.bench.internal.Json;
+import org.tafbm.bench.internal.NlsPairs;
+import org.tafbm.morph.MorphPlan;
+import org.tafbm.morph.MorphResult;
+import org.tafbm.morph.MorphStrategy;
+import org.tafbm.morph.TafbmMorpher;
+
+/**
+ * Writes BENCHMARKS.md from JMH JSON result files: per-footprint costs with JMH's 99.9% error, footprints per
+ * second, the ratios the targets are stated in, the cost per pair across the scale series, the vertex-count
+ * series, bytes allocated per footprint ({@code -prof gc}'s gc.alloc.rate.norm), the machine and the JMH
+ * settings, and for each target whether this run met it.
+ *
+ * <pre>
+ * java -cp tafbm-bench/target/benchmarks.jar org.tafbm.bench.Report --out BENCHMARKS.md \
+ *     [--stack stack-profile.txt] [--notes notes.md] [--load "text"] [--command "text"] result.json...
+ * </pre>
+ *
+ * <p>Errors are JMH's: the half-width of the 99.9% confidence interval of the mean over the measurement
+ * iterations (Student's t). A ratio's error is propagated to first order from its two parts' relative errors
+ * (in quadrature). A verdict is "met"/"missed" on the score, and says whether the error interval lies wholly on
+ * one side of the target. The report also recomputes a few facts about the data (vertex counts, fallback
+ * shares over the g sweep) with the same classes the benchmarks ran.
+ */
+public final class Report {
+    private static final String MORPH = "MorphBenchmark.";
+    private static final String SCALING = "ScalingBenchmark.";
+    private static final String TRANSFORM = "TransformationBenchmark.";
+
+    /** One JMH result (one benchmark at one parameter combination). */
+    record Result(String name, Map<String, String> params, double score, double error, double median, double min,
+            double max, String unit, double alloc, double allocError, Map<String, Object> raw) {
+
+        double relError() {
+            return Double.isFinite(error) && score != 0 ? Math.abs(error / score) : Double.NaN;
+        }
+    }
+
+    /** A value with an absolute error (NaN when unknown). */
+    record Value(double v, double err) {
+        static Value of(Result r) {
+            return new Value(r.score(), r.error());
+        }
+
+        Value over(Value o) {
+            double q = v / o.v;
+            double re = Math.sqrt(sq(rel()) + sq(o.rel()));
+            return new Value(q, q * re);
+        }
+
+        double rel() {
+            return Double.isFinite(err) && v != 0 ? Math.abs(err / v) : Double.NaN;
+        }
+
+        private static double sq(double x) {
+            return x * x;
+        }
+    }
+
+    private final List<Result> results;
+    private final List<String> files;
+    private final StringBuilder out = new StringBuilder();
+
+    private Report(List<Result> results, List<String> files) {
+        this.results = results;
+        this.files = files;
+    }
+
+    public static void main(String[] args) throws IOException {
+        Path outFile = Path.of("BENCHMARKS.md");
+        Path stack = null;
+        Path notes = null;
+        String load = null;
+        String command = null;
+        List<Path> jsons = new ArrayList<>();
+        for (int i = 0; i < args.length; i++) {
+            switch (args[i]) {
+                case "--out" -> outFile = Path.of(value(args, ++i, "--out"));
+                case "--stack" -> stack = Path.of(value(args, ++i, "--stack"));
+                case "--notes" -> notes = Path.of(value(args, ++i, "--notes"));
+                case "--load" -> load = value(args, ++i, "--load");
+                case "--command" -> command = value(args, ++i, "--command");
+                default -> {
+                    if (args[i].startsWith("--")) {
+                        throw new IllegalArgumentException("Unknown option " + args[i]
+                                + " (use --out, --stack, --notes, --load, --command, then JSON files)");
+                    }
+                    jsons.add(Path.of(args[i]));
+                }
+            }
+        }
+        if (jsons.isEmpty()) {
+            System.err.println("usage: Report [--out BENCHMARKS.md] [--stack file] [--notes file] [--load text]"
+                    + " [--command text] jmh-result.json...");
+            System.exit(2);
+        }
+        List<Result> results = new ArrayList<>();
+        List<String> names = new ArrayList<>();
+        for (Path p : jsons) {
+            results.addAll(read(p));
+            names.add(p.toString());
+        }
+        Report r = new Report(results, names);
+        String md = r.render(stack, notes, load, command);
+        Files.writeString(outFile, md, StandardCharsets.UTF_8);
+        System.out.println("Wrote " + outFile + " from " + results.size() + " JMH results");
+    }
+
+    private static String value(String[] args, int i, String option) {
+        if (i >= args.length) {
+            throw new IllegalArgumentException(option + " needs a value");
+        }
+        return args[i];
+    }
+
+    static List<Result> read(Path file) {
+        String text;
+        try {
+            text = Files.readString(file, StandardCharsets.UTF_8);
+        } catch (IOException e) {
+            throw new UncheckedIOException(file + ": " + e.getMessage(), e);
+        }
+        List<Result> out = new ArrayList<>();
+        for (Object o : Json.array(Json.parse(text))) {
+            Map<String, Object> e = Json.object(o);
+            String full = String.valueOf(e.get("benchmark"));
+            String name = full.substring(full.lastIndexOf('.', full.lastIndexOf('.') - 1) + 1);
+            Map<String, String> params = new LinkedHashMap<>();
+            Json.object(e.get("params")).forEach((k, v) -> params.put(k, String.valueOf(v)));
+            Map<String, Object> pm = Json.object(e.get("primaryMetric"));
+            Map<String, Object> pct = Json.object(pm.get("scorePercentiles"));
+            double alloc = Double.NaN;
+            double allocErr = Double.NaN;
+            for (Map.Entry<String, Object> s : Json.object(e.get("secondaryMetrics")).entrySet()) {
+                // JMH 1.37 names it "gc.alloc.rate.norm"; older versions prefixed "·"
+                if (s.getKey().replace("\u00b7", "").equals("gc.alloc.rate.norm")) {
+                    alloc = Json.number(Json.object(s.getValue()).get("score"));
+                    allocErr = Json.number(Json.object(s.getValue()).get("scoreError"));
+                }
+            }
+            out.add(new Result(name, params, Json.number(pm.get("score")), Json.number(pm.get("scoreError")),
+                    Json.number(pct.get("50.0")), Json.number(pct.get("0.0")), Json.number(pct.get("100.0")),
+                    String.valueOf(pm.get("scoreUnit")), alloc, allocErr, e));
+        }
+        return out;
+    }
+
+    Optional<Result> find(String name, String... keyValues) {
+        outer:
+        for (Result r : results) {
+            if (!r.name().equals(name)) {
+                continue;
+            }
+            for (int i = 0; i < keyValues.length; i += 2) {
+                if (!keyValues[i + 1].equals(r.params().get(keyValues[i]))) {
+                    continue outer;
+                }
+            }
+            return Optional.of(r);
+        }
+        return Optional.empty();
+    }
+
+    /** The values a parameter takes among a benchmark's results, numerically sorted where numeric. */
+    Set<String> paramValues(String name, String param) {
+        Set<String> vals = new TreeSet<>((x, y) -> {
+            try {
+                return Long.compare(Long.parseLong(x), Long.parseLong(y));
+            } catch (NumberFormatException e) {
+                return x.compareTo(y);
+            }
+        });
+        for (Result r : results) {
+            if (r.name().equals(name) && r.params().containsKey(param)) {
+                vals.add(r.params().get(param));
+            }
+        }
+        return vals;
+    }
+
+    private String render(Path stack, Path notes, String load, String command) throws IOException {
+        line("# Benchmarks");
+        line();
+        line("Generated by `org.tafbm.bench.Report` from " + String.join(", ", files.stream()
+                .map(f -> "`" + f + "`").toList()) + " (JMH JSON). Do not edit by hand: rerun "
+                + "`tafbm-bench/run-report.sh`. All benchmarks run on one thread, so per second means per core.");
+        line();
+        line("Scores are JMH's average time per operation with its error (half-width of the 99.9% confidence "
+                + "interval, Student's t over the measurement iterations); \"median\" is the median iteration. "
+                + "With few iterations on a shared machine the errors are wide: read them. Ratios carry a "
+                + "first-order propagated error. Verdicts are on the score; \"beyond error\" means the whole "
+                + "interval is on the same side of the target.");
+        line();
+        machine(load, command);
+        settings();
+        data();
+        targets();
+        morphTables();
+        scaleSeries();
+        scaling();
+        transformation();
+        evidence(stack);
+        if (notes != null && Files.exists(notes)) {
+            line("## Analysis");
+            line();
+            line(Files.readString(notes, StandardCharsets.UTF_8).strip());
+            line();
+        }
+        return out.toString();
+    }
+
+    // ---- sections -------------------------------------------------------------------------------------------
+
+    private void machine(String load, String command) {
+        line("## Machine");
+        line();
+        line("| | |");
+        line("|---|---|");
+        line("| CPU | " + cpuModel() + " |");
+        line("| processors (nproc) | " + Runtime.getRuntime().availableProcessors() + " |");
+        line("| memory | " + memTotal() + " |");
+        line("| OS | " + System.getProperty("os.name") + " " + System.getProperty("os.version") + " ("
+                + System.getProperty("os.arch") + ") |");
+        if (!results.isEmpty()) {
+            Map<String, Object> e = results.get(0).raw();
+            line("| JVM (benchmarks) | " + e.get("vmName") + " " + e.get("vmVersion") + " (JDK " + e.get("jdkVersion")
+                    + ") |");
+        }
+        if (load != null) {
+            line("| load | " + load + " |");
+        }
+        if (command != null) {
+            line("| command | `" + command + "` |");
+        }
+        line();
+        line("The machine is shared: other people's builds and tests may have been running during the run (see the "
+                + "load averages), which widens the errors and can inflate any single score; ratios between "
+                + "benchmarks run minutes apart are affected most.");
+        line();
+    }
+
+    private void settings() {
+        line("## JMH settings");
+        line();
+        Set<String> seen = new LinkedHashSet<>();
+        for (Result r : results) {
+            Map<String, Object> e = r.raw();
+            seen.add("JMH " + e.get("jmhVersion") + ", mode " + e.get("mode") + ", " + num(e.get("forks"))
+                    + " fork(s), " + num(e.get("threads")) + " thread(s), warmup " + num(e.get("warmupIterations"))
+                    + " × " + e.get("warmupTime") + ", measurement " + num(e.get("measurementIterations")) + " × "
+                    + e.get("measurementTime") + ", JVM args " + Json.array(e.get("jvmArgs")));
+        }
+        for (String s : seen) {
+            line("- " + s);
+        }
+        boolean gc = results.stream().anyMatch(r -> Double.isFinite(r.alloc()));
+        line("- profiler: " + (gc ? "`-prof gc` (bytes allocated per operation = gc.alloc.rate.norm)"
+                : "none (no allocation figures in this run)"));
+        line();
+    }
+
+    private void data() {
+        line("## Data");
+        line();
+        List<NlsPairs.Pair> pairs = NlsPairs.bundled();
+        int[] va = new int[pairs.size()];
+        int[] vb = new int[pairs.size()];
+        int holes = 0;
+        for (int i = 0; i < pairs.size(); i++) {
+            va[i] = pairs.get(i).detailed().getNumPoints() - 1 - pairs.get(i).detailed().getNumInteriorRing();
+            vb[i] = pairs.get(i).generalized().getNumPoints() - 1 - pairs.get(i).generalized().getNumInteriorRing();
+            holes += pairs.get(i).detailed().getNumInteriorRing();
+        }
+        line("- NLS Helsinki 1:50k pairs (`data/nls-helsinki/pairs-50k.csv`, inside the jar as `"
+                + NlsPairs.RESOURCE + "`): " + pairs.size() + " pairs; vertices of a: mean "
+                + fmt(mean(va)) + ", median " + median(va) + ", max " + Arrays.stream(va).max().orElse(0)
+                + "; of b: mean " + fmt(mean(vb)) + ", max " + Arrays.stream(vb).max().orElse(0) + "; " + holes
+                + " holes in a.");
+        line("- Scale series (`NlsPairs.tiled`): the first n pairs of the set repeated as copies translated on a "
+                + "grid (cells = the set's envelope + 100 m), so they never overlap; n = 1,000 is the 574 pairs "
+                + "plus the first 426 again.");
+        line("- g sweep: every evaluation benchmark cycles g through 0.05, 0.10, …, 0.95.");
+        sweepFacts(pairs, new TafbmMorpher());
+        baseline().ifPresent(s -> sweepFacts(pairs, s));
+        line("- Vertex-count series (`Crenellation`): a square with 1 m × 1 m teeth; generalized to its minimum-area "
+                + "rectangle or to its teeth merged in tens:");
+        line();
+        line("| vertices | a | rectangle | coarse | TAFBM fallbacks over the sweep (rectangle / coarse) |");
+        line("|---:|---:|---:|---:|---|");
+        Set<String> sizes = paramValues(SCALING + "plan", "vertices");
+        sizes.addAll(paramValues(SCALING + "at", "vertices"));
+        for (String v : sizes.isEmpty() ? List.of("10", "100", "1000", "10000") : sizes) {
+            int n = Integer.parseInt(v);
+            Polygon a = Crenellation.detailed(n);
+            Polygon rect = Crenellation.rectangle(n);
+            Polygon coarse = Crenellation.coarse(n);
+            line("| " + n + " | " + (a.getNumPoints() - 1) + " | " + (rect.getNumPoints() - 1) + " | "
+                    + (coarse.getNumPoints() - 1) + " | " + fallbacks(a, rect) + " / " + fallbacks(a, coarse) + " |");
+        }
+        line();
+    }
+
+    private static String fallbacks(Polygon a, Polygon b) {
+        MorphPlan p = new TafbmMorpher().plan(a, b);
+        int f = 0;
+        for (double g : MorphBenchmark.SWEEP) {
+            if (p.evaluate(g).isFallback()) {
+                f++;
+            }
+        }
+        return f + "/" + MorphBenchmark.SWEEP.length;
+    }
+
+    private void sweepFacts(List<NlsPairs.Pair> pairs, MorphStrategy s) {
+        long evals = 0;
+        long fallbacks = 0;
+        long vertices = 0;
+        int failed = 0;
+        Map<String, Integer> reasons = new LinkedHashMap<>();
+        for (NlsPairs.Pair p : pairs) {
+            MorphPlan plan;
+            try {
+                plan = s.plan(p.detailed(), p.generalized());
+            } catch (RuntimeException e) {
+                failed++;
+                continue;
+            }
+            for (double g : MorphBenchmark.SWEEP) {
+                MorphResult r = plan.evaluate(g);
+                evals++;
+                vertices += r.geometry().getNumPoints() - 1 - r.geometry().getNumInteriorRing();
+                if (r.isFallback()) {
+                    fallbacks++;
+                    reasons.merge(r.reason(), 1, Integer::sum);
+                }
+            }
+        }
+        line("- " + s.name() + " on the " + pairs.size() + " pairs over the sweep: " + evals + " evaluations, "
+                + fallbacks + " fallbacks (" + fmt(100.0 * fallbacks / Math.max(1, evals)) + "%" + (reasons.isEmpty()
+                        ? "" : ": " + reasons) + "), mean " + fmt((double) vertices / Math.max(1, evals))
+                + " vertices per result" + (failed > 0 ? ", " + failed + " pairs not planned (input rejected)" : "")
+                + ". A fallback returns a copy of the nearer end, which is cheaper than a regular result.");
+    }
+
+    private void targets() {
+        line("## Targets");
+        line();
+        line("| target | measured | verdict |");
+        line("|---|---|---|");
+        for (String n : paramValues(MORPH + "at", "pairs")) {
+            Optional<Result> at = find(MORPH + "at", "pairs", n);
+            Optional<Result> floor = find(MORPH + "copyFloor", "pairs", n);
+            Optional<Result> lin = find(MORPH + "linearAt", "pairs", n);
+            if (at.isPresent() && floor.isPresent()) {
+                target("at / copyFloor ≤ 2 (" + n + " pairs)", Value.of(at.get()).over(Value.of(floor.get())), 2,
+                        "×");
+            }
+            if (at.isPresent() && lin.isPresent()) {
+                target("at ≤ linearAt (" + n + " pairs)", Value.of(at.get()).over(Value.of(lin.get())), 1,
+                        "× linearAt");
+            }
+            at.ifPresent(r -> {
+                Value perSecond = new Value(1e9 / r.score(), 1e9 / r.score() * r.relError());
+                targetAtLeast("at ≥ 1,000,000 footprints/s per core (" + n + " pairs)", perSecond, 1e6, "/s");
+            });
+        }
+        for (String n : paramValues(MORPH + "plan", "pairs")) {
+            find(MORPH + "plan", "pairs", n).ifPresent(r -> {
+                Value perSecond = new Value(1e9 / r.score(), 1e9 / r.score() * r.relError());
+                targetAtLeast("plan ≥ 50,000 pairs/s per core (" + n + " pairs)", perSecond, 5e4, "/s");
+            });
+        }
+        Set<String> planSizes = paramValues(MORPH + "plan", "pairs");
+        if (planSizes.size() >= 2) {
+            String first = planSizes.iterator().next();
+            String last = planSizes.stream().reduce((x, y) -> y).get();
+            Value ratio = Value.of(find(MORPH + "plan", "pairs", last).get())
+                    .over(Value.of(find(MORPH + "plan", "pairs", first).get()));
+            target("plan cost per pair flat from " + first + " to " + last + " pairs (ratio ≤ 1.2)", ratio, 1.2,
+                    "×");
+        }
+        Optional<Result> warm = find(TRANSFORM + "morphWarm");
+        Optional<Result> plain = find(TRANSFORM + "plainIteration");
+        if (warm.isPresent() && plain.isPresent()) {
+            target("morphWarm ≤ 1.2 × plainIteration", Value.of(warm.get()).over(Value.of(plain.get())), 1.2, "×");
+        } else {
+            line("| morphWarm ≤ 1.2 × plainIteration | not measured: no TransformationBenchmark results in this run "
+                    + "| not measured |");
+        }
+        line();
+    }
+
+    private void target(String what, Value v, double limit, String unit) {
+        String verdict;
+        if (v.v() <= limit) {
+            verdict = Double.isFinite(v.err()) && v.v() + v.err() <= limit ? "**met** (beyond error)"
+                    : "**met** on the score (within error)";
+        } else {
+            verdict = Double.isFinite(v.err()) && v.v() - v.err() > limit ? "**missed** (beyond error)"
+                    : "**missed** on the score (within error)";
+        }
+        line("| " + what + " | " + fmt(v.v()) + " ± " + fmt(v.err()) + " " + unit + " | " + verdict + " |");
+    }
+
+    private void targetAtLeast(String what, Value v, double limit, String unit) {
+        String verdict;
+        if (v.v() >= limit) {
+            verdict = Double.isFinite(v.err()) && v.v() - v.err() >= limit ? "**met** (beyond error)"
+                    : "**met** on the score (within error)";
+        } else {
+            verdict = Double.isFinite(v.err()) && v.v() + v.err() < limit ? "**missed** (beyond error)"
+                    : "**missed** on the score (within error)";
+        }
+        line("| " + what + " | " + big(v.v()) + " ± " + big(v.err()) + " " + unit + " | " + verdict + " |");
+    }
+
+    private void morphTables() {
+        line("## MorphBenchmark: per footprint");
+        line();
+        line("One footprint (or pair, for `plan`) per operation.");
+        line();
+        line("| benchmark | pairs | ns per footprint | median | footprints/s | B allocated per footprint |");
+        line("|---|---:|---:|---:|---:|---:|");
+        for (String b : List.of("plan", "at", "linearAt", "copyFloor", "simplify")) {
+            for (String n : paramValues(MORPH + b, "pairs")) {
+                Result r = find(MORPH + b, "pairs", n).get();
+                line("| `" + b + "` | " + big(Double.parseDouble(n)) + " | " + fmt(r.score()) + " ± " + fmt(r.error())
+                        + " | " + fmt(r.median()) + " | " + big(1e9 / r.score()) + " | " + alloc(r) + " |");
+            }
+        }
+        line();
+        line("| ratio | pairs | value |");
+        line("|---|---:|---:|");
+        for (String n : paramValues(MORPH + "at", "pairs")) {
+            ratio("at / copyFloor", MORPH + "at", MORPH + "copyFloor", n);
+            ratio("at / linearAt", MORPH + "at", MORPH + "linearAt", n);
+            ratio("plan / at", MORPH + "plan", MORPH + "at", n);
+            ratio("at / simplify", MORPH + "at", MORPH + "simplify", n);
+        }
+        line();
+    }
+
+    private void ratio(String label, String num, String den, String pairs) {
+        Optional<Result> a = find(num, "pairs", pairs);
+        Optional<Result> b = find(den, "pairs", pairs);
+        if (a.isPresent() && b.isPresent()) {
+            Value v = Value.of(a.get()).over(Value.of(b.get()));
+            line("| " + label + " | " + big(Double.parseDouble(pairs)) + " | " + fmt(v.v()) + " ± " + fmt(v.err())
+                    + " |");
+        }
+    }
+
+    private void scaleSeries() {
+        Set<String> sizes = paramValues(MORPH + "plan", "pairs");
+        if (sizes.isEmpty()) {
+            return;
+        }
+        line("## Cost per pair across the scale series");
+        line();
+        String first = sizes.iterator().next();
+        Result base = find(MORPH + "plan", "pairs", first).get();
+        line("| pairs | plan, ns per pair | relative to " + big(Double.parseDouble(first)) + " | at, ns per footprint |"
+                + " relative |");
+        line("|---:|---:|---:|---:|---:|");
+        Optional<Result> atBase = find(MORPH + "at", "pairs", first);
+        for (String n : sizes) {
+            Result r = find(MORPH + "plan", "pairs", n).get();
+            Value rel = Value.of(r).over(Value.of(base));
+            Optional<Result> at = find(MORPH + "at", "pairs", n);
+            String atCell = at.map(x -> fmt(x.score()) + " ± " + fmt(x.error())).orElse("not run");
+            String atRel = at.isPresent() && atBase.isPresent()
+                    ? fmtV(Value.of(at.get()).over(Value.of(atBase.get()))) : "";
+            line("| " + big(Double.parseDouble(n)) + " | " + fmt(r.score()) + " ± " + fmt(r.error()) + " | "
+                    + fmtV(rel) + " | " + atCell + " | " + atRel + " |");
+        }
+        line();
+    }
+
+    private void scaling() {
+        Set<String> vs = paramValues(SCALING + "plan", "vertices");
+        vs.addAll(paramValues(SCALING + "at", "vertices"));
+        if (vs.isEmpty()) {
+            return;
+        }
+        line("## ScalingBenchmark: cost against vertex count");
+        line();
+        line("One synthetic footprint; ns per plan or per evaluation, and the same per vertex of a. The exponent "
+                + "k is the local slope log(cost ratio) / log(vertex ratio) from the previous size: 1 is linear, "
+                + "2 quadratic.");
+        line();
+        Set<String> gens = new TreeSet<>(paramValues(SCALING + "plan", "generalization"));
+        gens.addAll(paramValues(SCALING + "at", "generalization"));
+        for (String bench : List.of("plan", "at")) {
+            line("| " + bench + " | generalization | vertices | ns | ns per vertex | k | B allocated |");
+            line("|---|---|---:|---:|---:|---:|---:|");
+            for (String g : gens) {
+                Result prev = null;
+                for (String v : vs) {
+                    Optional<Result> r = find(SCALING + bench, "vertices", v, "generalization", g);
+                    if (r.isEmpty()) {
+                        continue;
+                    }
+                    int n = Integer.parseInt(v);
+                    String k = "";
+                    if (prev != null) {
+                        int pn = Integer.parseInt(prev.params().get("vertices"));
+                        k = fmt(Math.log(r.get().score() / prev.score()) / Math.log((double) n / pn));
+                    }
+                    line("| `" + bench + "` | " + g + " | " + big(n) + " | " + fmt(r.get().score()) + " ± "
+                            + fmt(r.get().error()) + " | " + fmt(r.get().score() / n) + " | " + k + " | "
+                            + alloc(r.get()) + " |");
+                    prev = r.get();
+                }
+            }
+            line();
+        }
+    }
+
+    private void transformation() {
+        line("## TransformationBenchmark: the GeoTools process tafbm:Morph");
+        line();
+        List<Result> t = results.stream().filter(r -> r.name().startsWith(TRANSFORM)).toList();
+        if (t.isEmpty()) {
+            line("Not in this run: no `TransformationBenchmark` results in the JSON.");
+            line();
+            return;
+        }
+        line("Per feature of the collection.");
+        line();
+        line("| benchmark | params | ns per feature | median | features/s | B allocated per feature |");
+        line("|---|---|---:|---:|---:|---:|");
+        for (Result r : t) {
+            line("| `" + r.name().substring(TRANSFORM.length()) + "` | " + r.params() + " | " + fmt(r.score()) + " ± "
+                    + fmt(r.error()) + " | " + fmt(r.median()) + " | " + big(1e9 / r.score()) + " | " + alloc(r)
+                    + " |");
+        }
+        line();
+    }
+
+    private void evidence(Path stack) throws IOException {
+        line("## Evidence: allocation");
+        line();
+        line("Bytes allocated per operation (`-prof gc`, gc.alloc.rate.norm), next to the copy floor's:");
+        line();
+        line("| pairs | at | copyFloor | linearAt | at − copyFloor |");
+        line("|---:|---:|---:|---:|---:|");
+        for (String n : paramValues(MORPH + "at", "pairs")) {
+            Optional<Result> at = find(MORPH + "at", "pairs", n);
+            Optional<Result> fl = find(MORPH + "copyFloor", "pairs", n);
+            Optional<Result> li = find(MORPH + "linearAt", "pairs", n);
+            String diff = at.isPresent() && fl.isPresent() && Double.isFinite(at.get().alloc())
+                    ? fmt(at.get().alloc() - fl.get().alloc()) + " B" : "";
+            line("| " + big(Double.parseDouble(n)) + " | " + at.map(Report::alloc).orElse("") + " | "
+                    + fl.map(Report::alloc).orElse("") + " | " + li.map(Report::alloc).orElse("") + " | " + diff
+                    + " |");
+        }
+        line();
+        if (stack != null && Files.exists(stack)) {
+            line("## Evidence: stack profile");
+            line();
+            line("JMH `-prof stack` (a separate short run, see `" + stack + "`): where the benchmark threads were "
+                    + "sampled.");
+            line();
+            for (String block : stackBlocks(Files.readAllLines(stack, StandardCharsets.UTF_8))) {
+                line("```");
+                line(block.strip());
+                line("```");
+                line();
+            }
+        }
+    }
+
+    /** The "Secondary result ...:stack" blocks of a JMH log. */
+    static List<String> stackBlocks(List<String> lines) {
+        List<String> blocks = new ArrayList<>();
+        StringBuilder cur = null;
+        for (String l : lines) {
+            if (l.startsWith("Secondary result \"") && l.contains(":stack\"")) {
+                if (cur != null) {
+                    blocks.add(cur.toString());
+                }
+                cur = new StringBuilder(l).append('\n');
+                continue;
+            }
+            if (cur != null) {
+                if (l.startsWith("# ") || l.startsWith("Secondary result \"") || l.startsWith("Result \"")) {
+                    blocks.add(cur.toString());
+                    cur = null;
+                } else {
+                    cur.append(l).append('\n');
+                }
+            }
+        }
+        if (cur != null) {
+            blocks.add(cur.toString());
+        }
+        return blocks;
+    }
+
+    // ---- helpers --------------------------------------------------------------------------------------------
+
+    private static Optional<MorphStrategy> baseline() {
+        try {
+            return Optional.of(MorphBenchmark.baseline());
+        } catch (IllegalStateException e) {
+            return Optional.empty();
+        }
+    }
+
+    private static String alloc(Result r) {
+        return Double.isFinite(r.alloc()) ? fmt(r.alloc()) + (Double.isFinite(r.allocError()) ? " ± "
+                + fmt(r.allocError()) : "") : "n/a";
+    }
+
+    private static String cpuModel() {
+        try {
+            List<String> lines = Files.readAllLines(Path.of("/proc/cpuinfo"));
+            long count = lines.stream().filter(l -> l.startsWith("processor")).count();
+            String model = lines.stream().filter(l -> l.startsWith("model name")).findFirst()
+                    .map(l -> l.substring(l.indexOf(':') + 1).trim()).orElse("unknown");
+            String mhz = lines.stream().filter(l -> l.startsWith("cpu MHz")).findFirst()
+                    .map(l -> l.substring(l.indexOf(':') + 1).trim() + " MHz").orElse("");
+            return model + (mhz.isEmpty() ? "" : ", " + mhz) + " (" + count + " in /proc/cpuinfo)";
+        } catch (IOException e) {
+            return "unknown (/proc/cpuinfo not readable)";
+        }
+    }
+
+    private static String memTotal() {
+        try {
+            return Files.readAllLines(Path.of("/proc/meminfo")).stream().filter(l -> l.startsWith("MemTotal"))
+                    .findFirst().map(l -> l.substring(l.indexOf(':') + 1).trim()).orElse("unknown");
+        } catch (IOException e) {
+            return "unknown";
+        }
+    }
+
+    private static double mean(int[] v) {
+        return Arrays.stream(v).average().orElse(Double.NaN);
+    }
+
+    private static int median(int[] v) {
+        int[] s = v.clone();
+        Arrays.sort(s);
+        return s.length == 0 ? 0 : s[s.length / 2];
+    }
+
+    private static String num(Object o) {
+        double d = Json.number(o);
+        return Double.isFinite(d) && d == Math.rint(d) ? Long.toString((long) d) : String.valueOf(o);
+    }
+
+    private static String fmtV(Value v) {
+        return fmt(v.v()) + " ± " + fmt(v.err());
+    }
+
+    /** Three significant figures, thousands separated. */
+    static String fmt(double d) {
+        if (!Double.isFinite(d)) {
+            return "n/a";
+        }
+        double a = Math.abs(d);
+        if (a >= 100) {
+            return String.format(Locale.ROOT, "%,.0f", d);
+        }
+        if (a >= 10) {
+            return String.format(Locale.ROOT, "%.1f", d);
+        }
+        if (a >= 1) {
+            return String.format(Locale.ROOT, "%.2f", d);
+        }
+        return String.format(Locale.ROOT, "%.3f", d);
+    }
+
+    /** Large counts: thousands separated, no decimals. */
+    static String big(double d) {
+        return Double.isFinite(d) ? String.format(Locale.ROOT, "%,.0f", d) : "n/a";
+    }
+
+    private void line(String s) {
+        out.append(s).append('\n');
+    }
+
+    private void line() {
+        out.append('\n');
+    }
+}
