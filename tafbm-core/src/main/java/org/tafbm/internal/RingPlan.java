@@ -18,7 +18,7 @@ import org.tafbm.morph.SideInterpolation;
  * <ul>
  *   <li><b>Rotation.</b> A side's direction turns from its a direction (g = 1) to its target (g = 0) by
  *       normalized linear interpolation of the two unit vectors: homogeneous sides turn to their b side's
- *       direction (by at most δ); heterogeneous sides turn by their subset's mean rotation (the length-weighted
+ *       direction (by at most δ beyond the rings' dominant rotation); heterogeneous sides turn by their subset's mean rotation (the length-weighted
  *       rotation of its homogeneous sides, else the ring's, else the rings' dominant rotation of
  *       {@link org.tafbm.matching.SideMatcher#dominantRotation}), so sides that turn alike keep their angles exactly
  *       and a right angle stays right.</li>

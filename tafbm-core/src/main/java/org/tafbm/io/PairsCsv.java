@@ -107,6 +107,47 @@ public final class PairsCsv {
         return rows;
     }
 
+    /**
+     * Reads any CSV table with a header and returns, per data row, the named columns in the order asked.
+     *
+     * @throws PairsFormatException when a named column is missing or a quote is not closed
+     */
+    public static List<String[]> readTable(Reader reader, String name, String... columns) throws IOException {
+        List<List<String>> records = new ArrayList<>();
+        List<Long> lines = new ArrayList<>();
+        parse(new BufferedReader(reader), name, records, lines);
+        if (records.isEmpty()) {
+            throw new PairsFormatException(name + ": line 1: the file is empty (a header row is needed)");
+        }
+        List<String> header = records.get(0);
+        int[] idx = new int[columns.length];
+        for (int c = 0; c < columns.length; c++) {
+            idx[c] = -1;
+            for (int i = 0; i < header.size(); i++) {
+                if (header.get(i).trim().replace("\uFEFF", "").equalsIgnoreCase(columns[c])) {
+                    idx[c] = i;
+                    break;
+                }
+            }
+            if (idx[c] < 0) {
+                throw new PairsFormatException(name + ": line 1: no column '" + columns[c] + "' in the header");
+            }
+        }
+        List<String[]> out = new ArrayList<>(records.size() - 1);
+        for (int r = 1; r < records.size(); r++) {
+            List<String> rec = records.get(r);
+            if (rec.size() == 1 && rec.get(0).isEmpty()) {
+                continue;
+            }
+            String[] row = new String[columns.length];
+            for (int c = 0; c < columns.length; c++) {
+                row[c] = field(rec, idx[c]);
+            }
+            out.add(row);
+        }
+        return out;
+    }
+
     private static String field(List<String> rec, int i) {
         return i < rec.size() ? rec.get(i) : "";
     }

@@ -35,7 +35,7 @@ import org.tafbm.matching.SideMatching;
  *       anywhere and repeat points: the plan is the same. Inputs are never mutated.</li>
  *   <li><b>Ends</b>: at(1) is a with a's own vertices, at(0) is b.</li>
  *   <li><b>Directions</b>: each intermediate side has its a side's direction turned by at most the rotation
- *       between its matched a and b sides (≤ δ); sides that only shrink turn with their neighbours. When a and b
+ *       between its matched a and b sides (≤ δ beyond the rings' dominant rotation); sides that only shrink turn with their neighbours. When a and b
  *       are both rectilinear, so is every intermediate shape (up to the small differences between the rotations
  *       of a's sides onto b's).</li>
  *   <li><b>Validity</b>: every result is a valid polygon; where the construction is not, a documented fallback
@@ -49,7 +49,7 @@ import org.tafbm.matching.SideMatching;
  * <h2>Choices the paper leaves open</h2>
  * Segmentation and classification: {@link SideMatcher}. Closure, rotation, position, subsets without a
  * homogeneous side: {@link org.tafbm.internal.RingPlan}. When the shell's construction is not simple at the
- * plan-time probes g = ¼, ½, ¾, the shell is matched again with r × ¼, ⅒ and 1/20 and the first that passes is
+ * plan-time probes g = 0.05, ¼, ½, ¾, 0.95, the shell is matched again with r × ¼, ⅒ and 1/20 and the first that passes is
  * kept ({@link TafbmPlan#matchRadius()} reports the r used). Start point: P1-P4 of section 4.1, with an optional
  * anchor (P3) that wins; without it {@link TafbmOptions.StartPoint}.
  *
@@ -59,7 +59,7 @@ import org.tafbm.matching.SideMatching;
  * continuous in g where they switch on.
  */
 public final class TafbmMorpher implements MorphStrategy {
-    private static final double[] PROBES = {0.25, 0.5, 0.75};
+    private static final double[] PROBES = {0.05, 0.25, 0.5, 0.75, 0.95};
     private static final double[] RETRY_RADII = {0.25, 0.1, 0.05};
     private final TafbmOptions options;
     private final RingPlan.Pin pinRule;
