@@ -105,8 +105,9 @@ public final class RingPlan {
      * @param anchor a point of a that should stay put (P3), or null
      * @param rule the start point rule without anchor
      * @param centre a's centroid (for {@link Pin#CENTRE})
+     * @param shift the translation that was added to b's vertices for matching (removed here again), or null
      */
-    public static RingPlan of(SideMatching m, Coordinate anchor, Pin rule, Coordinate centre) {
+    public static RingPlan of(SideMatching m, Coordinate anchor, Pin rule, Coordinate centre, Coordinate shift) {
         int na = m.sizeA();
         int nb = m.sizeB();
         double[] len = new double[na];
@@ -208,8 +209,8 @@ public final class RingPlan {
         double[] qx = new double[n];
         double[] qy = new double[n];
         Coordinate b0 = m.vertexB(0);
-        double x = b0.x;
-        double y = b0.y;
+        double x = b0.x - (shift == null ? 0 : shift.x);
+        double y = b0.y - (shift == null ? 0 : shift.y);
         for (int i = 0; i < n; i++) {
             qx[i] = x;
             qy[i] = y;

@@ -49,8 +49,10 @@ import org.tafbm.matching.SideMatching;
  * <h2>Choices the paper leaves open</h2>
  * Segmentation and classification: {@link SideMatcher}. Closure, rotation, position, subsets without a
  * homogeneous side: {@link org.tafbm.internal.RingPlan}. When the shell's construction is not simple at the
- * plan-time probes g = 0.05, ¼, ½, ¾, 0.95, the shell is matched again with r × ¼, ⅒ and 1/20 and the first that passes is
- * kept ({@link TafbmPlan#matchRadius()} reports the r used). Start point: P1-P4 of section 4.1, with an optional
+ * plan-time probes g = 0.05, ¼, ½, ¾, 0.95, the shell is matched again with r × ¼, ⅒ and 1/20, then all four
+ * again with b moved so its centroid sits on a's (first, for pairs that do not overlap), and the first that passes
+ * is kept ({@link TafbmPlan#matchRadius()} reports the r used); when none passes, the first is kept and
+ * {@link TafbmPlan#evaluate} falls back where it must. Start point: P1-P4 of section 4.1, with an optional
  * anchor (P3) that wins; without it {@link TafbmOptions.StartPoint}.
  *
  * <h2>Known limits</h2>
@@ -60,7 +62,7 @@ import org.tafbm.matching.SideMatching;
  */
 public final class TafbmMorpher implements MorphStrategy {
     private static final double[] PROBES = {0.05, 0.25, 0.5, 0.75, 0.95};
-    private static final double[] RETRY_RADII = {0.25, 0.1, 0.05};
+    private static final double[] RADII = {1, 0.25, 0.1, 0.05};
     private final TafbmOptions options;
     private final RingPlan.Pin pinRule;
 
@@ -120,24 +122,38 @@ public final class TafbmMorpher implements MorphStrategy {
         GeometryFactory f = a.getFactory();
         double radius = options.radiusFor(b.getArea());
         Coordinate centre = a.getCentroid().getCoordinate();
-        RingPlan shell = ringPlan(a.getExteriorRing(), b.getExteriorRing(), radius, anchor, centre, "shell");
+        // Matching is by distance, so it is tried in two frames: b as it is, and b moved so its centroid sits on
+        // a's (a b displaced as a whole, or a pair far apart, is then matched by shape rather than by whichever
+        // vertices happen to be nearest). Positions always come from the real b. Pairs that overlap try the real
+        // frame first (it wins on the NLS pairs), pairs that do not overlap the moved one.
+        Coordinate cb = b.getCentroid().getCoordinate();
+        Coordinate moved = new Coordinate(centre.x - cb.x, centre.y - cb.y);
+        Coordinate none = new Coordinate(0, 0);
+        Coordinate[] frames = a.intersects(b) ? new Coordinate[] {none, moved} : new Coordinate[] {moved, none};
+        RingPlan shell = null;
         double used = radius;
-        if (!probesValid(shell)) {
-            // a match that folds the shell: match again with a smaller radius, so fewer b vertices reach for far
-            // a vertices (seen on NLS pair 417541109); keep the first whose probes are all simple
-            for (double factor : RETRY_RADII) {
-                RingPlan retry = ringPlan(a.getExteriorRing(), b.getExteriorRing(), radius * factor, anchor, centre,
-                        "shell");
-                if (probesValid(retry)) {
-                    shell = retry;
+        Coordinate shift = frames[0];
+        search:
+        for (Coordinate frame : frames) {
+            for (double factor : RADII) {
+                // a match that folds the shell at a probe: match again with a smaller radius, so fewer b vertices
+                // reach for far a vertices (seen on NLS pair 417541109); keep the first whose probes are simple
+                RingPlan candidate = ringPlan(a.getExteriorRing(), b.getExteriorRing(), radius * factor, anchor,
+                        centre, frame, "shell");
+                if (shell == null) {
+                    shell = candidate;
+                }
+                if (probesValid(candidate)) {
+                    shell = candidate;
                     used = radius * factor;
-                    break;
+                    shift = frame;
+                    break search;
                 }
             }
         }
         List<RingPlan> matched = new ArrayList<>();
         List<TafbmPlan.ScaledHole> lonely = new ArrayList<>();
-        matchHoles(f, a, b, matched, lonely);
+        matchHoles(f, a, b, shift, matched, lonely);
         return new TafbmPlan(a, b, shell, matched, lonely, used);
     }
 
@@ -153,7 +169,7 @@ public final class TafbmMorpher implements MorphStrategy {
     }
 
     private RingPlan ringPlan(LinearRing ra, LinearRing rb, double radius, Coordinate anchor, Coordinate centre,
-            String what) {
+            Coordinate shift, String what) {
         Coordinate[] ca = Rings.cleanCcw(ra);
         Coordinate[] cb = Rings.cleanCcw(rb);
         if (ca.length < 3) {
@@ -164,12 +180,16 @@ public final class TafbmMorpher implements MorphStrategy {
             throw new MorphInputException("degenerate-generalized", "The generalized " + what
                     + " has fewer than 3 distinct non-collinear vertices");
         }
-        SideMatching m = new SideMatcher(radius, options.angleTolerance()).match(ca, cb);
-        return RingPlan.of(m, anchor, pinRule, centre);
+        Coordinate[] moved = new Coordinate[cb.length];
+        for (int i = 0; i < cb.length; i++) {
+            moved[i] = new Coordinate(cb[i].x + shift.x, cb[i].y + shift.y);
+        }
+        SideMatching m = new SideMatcher(radius, options.angleTolerance()).match(ca, moved);
+        return RingPlan.of(m, anchor, pinRule, centre, shift);
     }
 
     /** Greedy one-to-one matching of holes by overlap area, largest first. */
-    private void matchHoles(GeometryFactory f, Polygon a, Polygon b, List<RingPlan> matched,
+    private void matchHoles(GeometryFactory f, Polygon a, Polygon b, Coordinate shift, List<RingPlan> matched,
             List<TafbmPlan.ScaledHole> lonely) {
         int na = a.getNumInteriorRing();
         int nb = b.getNumInteriorRing();
@@ -205,8 +225,7 @@ public final class TafbmMorpher implements MorphStrategy {
                 usedA[i] = true;
                 usedB[j] = true;
                 matched.add(ringPlan(a.getInteriorRingN(i), b.getInteriorRingN(j), options.radiusFor(hb[j].getArea()),
-                        null,
-                        ha[i].getCentroid().getCoordinate(), "hole " + i));
+                        null, ha[i].getCentroid().getCoordinate(), shift, "hole " + i));
             }
         }
         for (int i = 0; i < na; i++) {
