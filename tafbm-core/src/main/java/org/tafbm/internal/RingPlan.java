@@ -24,7 +24,7 @@ import org.tafbm.morph.SideInterpolation;
  *       and a right angle stays right.</li>
  *   <li><b>Subsets with no homogeneous side</b> (a staircase that b replaces by a diagonal, a cut-off corner)
  *       and empty subsets: all their sides are heterogeneous, and b's side is inserted in the middle of the
- *       subset with length (1 − g)·t_b and b's direction, so it grows from nothing as the others vanish
+ *       subset with length (1 − g)·t_b, turning to b's direction with the ring's rotation, so it grows from nothing as the others vanish
  *       (eq. 12 would divide by zero).</li>
  *   <li><b>Closure.</b> With fixed directions the lengths of eq. 13 do not close the ring in general. The
  *       lengths are corrected by the least change that closes it, weighted by length:
@@ -158,6 +158,9 @@ public final class RingPlan {
             }
             double bxj = Math.cos(beta[j]);
             double byj = Math.sin(beta[j]);
+            // an inserted b side turns with the sides around it: it starts from b's direction turned back
+            double ix = Math.cos(beta[j] - rhoAll);
+            double iy = Math.sin(beta[j] - rhoAll);
             if (same > 0) {
                 double r = rho[j] / weight[j];
                 double[] sub = java.util.Arrays.copyOfRange(len, s, e);
@@ -189,7 +192,7 @@ public final class RingPlan {
                 boolean placed = false;
                 for (int i = s; i < e; i++) {
                     if (!placed && run >= half) {
-                        k.add(bxj, byj, bxj, byj, blen[j], -blen[j]);
+                        k.add(ix, iy, bxj, byj, blen[j], -blen[j]);
                         k.inserted++;
                         placed = true;
                     }
@@ -199,7 +202,7 @@ public final class RingPlan {
                     run += len[i];
                 }
                 if (!placed) {
-                    k.add(bxj, byj, bxj, byj, blen[j], -blen[j]);
+                    k.add(ix, iy, bxj, byj, blen[j], -blen[j]);
                     k.inserted++;
                 }
             }

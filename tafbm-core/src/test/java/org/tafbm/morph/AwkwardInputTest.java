@@ -103,7 +103,8 @@ class AwkwardInputTest {
         assertThat(Shapes.sameShape(plan.at(0), (Polygon) b, 0)).isTrue();
         Polygon pa = a instanceof Polygon p ? p : (Polygon) a.getGeometryN(0);
         if (Shapes.isRectilinear(pa, 1) && Shapes.isRectilinear((Polygon) b, 1)) {
-            assertThat(Shapes.maxCornerDeviation(plan.at(0.5), 0)).as(name).isLessThan(1e-6);
+            double ends = Math.max(Shapes.maxCornerDeviation(pa, 0), Shapes.maxCornerDeviation((Polygon) b, 0));
+            assertThat(Shapes.maxCornerDeviation(plan.at(0.5), 0)).as(name).isLessThanOrEqualTo(ends + 1e-6);
         }
     }
 

@@ -103,8 +103,9 @@ class TafbmRealDataTest {
     }
 
     /**
-     * Every intermediate side has the direction of a side of a turned by at most δ, or the direction of a side of b
-     * (a b side that grows where its subset had no homogeneous side).
+     * Every intermediate side has the direction of a side of a turned by at most δ, or (a b side that grows where
+     * its subset had no homogeneous side, turning with the ring's rotation, itself at most δ) the direction of a
+     * side of b turned back by at most δ.
      */
     @Test
     void sideDirectionsComeFromTheirSides() {
@@ -129,7 +130,7 @@ class TafbmRealDataTest {
                     for (double d : Shapes.directions(k == 0 ? p.getExteriorRing() : p.getInteriorRingN(k - 1),
                             1e-6)) {
                         boolean fromA = da.stream().anyMatch(x -> Shapes.lineAngle(x, d) <= delta + 1e-9);
-                        boolean fromB = db.stream().anyMatch(x -> Shapes.lineAngle(x, d) <= 1e-6);
+                        boolean fromB = db.stream().anyMatch(x -> Shapes.lineAngle(x, d) <= delta + 1e-9);
                         assertThat(fromA || fromB).as(s.pair().id() + " at g=" + r.g()).isTrue();
                     }
                 }
