@@ -1,0 +1,173 @@
+package org.tafbm.metrics;
+
+import java.util.Objects;
+import org.locationtech.jts.geom.Polygon;
+
+/**
+ * The turning function distance (TFD) of Arkin, Chew, Huttenlocher, Kedem &amp; Mitchell, "An efficiently
+ * computable metric for comparing polygonal shapes", IEEE PAMI 13(3):209-216, 1991: the L2 distance between the
+ * turning functions of two polygons, with both perimeters scaled to 1, minimised over rotation and over the
+ * start point. It is what eq. 15-16 of Li, Li &amp; Xie (2017) measure similarity with (see
+ * {@link SimilarityDegree} for the [0, 1] normalization).
+ *
+ * <pre>
+ *   TFD(A, B) = min over t ∈ [0, 1), θ ∈ ℝ of  ( ∫₀¹ (Θ_A(s + t) − Θ_B(s) + θ)² ds )^½
+ * </pre>
+ *
+ * where Θ_P(s) is the direction (radians from the +x axis, counter-clockwise) of the side of P at normalized arc
+ * length s from P's first vertex, extended by Θ_P(s + 1) = Θ_P(s) + 2π. The value is in <b>radians</b>; it is 0
+ * exactly for similar shapes (same shape up to translation, rotation and uniform scale), symmetric, and obeys the
+ * triangle inequality (Arkin et al., Theorem 1).
+ *
+ * <h2>Exact, not sampled</h2>
+ * For a fixed shift t the best rotation has a closed form (Arkin et al., eq. for θ*): with
+ * f_t(s) = Θ_A(s + t) − Θ_B(s), minimising ∫(f_t + θ)² over θ gives θ*(t) = −∫f_t, and
+ * <pre>
+ *   D²(t) = ∫₀¹ f_t² ds − (∫₀¹ f_t ds)²,   ∫₀¹ f_t ds = ∫Θ_A − ∫Θ_B + 2πt,
+ * </pre>
+ * the second because shifting by t moves a piece of Θ_A of length t from the start to the end, where it is 2π
+ * higher. Between two <i>critical events</i> (shifts t = a_i − b_j at which a breakpoint a_i of Θ_A meets a
+ * breakpoint b_j of Θ_B), all pieces of the common refinement of the two step functions keep their values and
+ * their lengths change linearly in t, so ∫f_t² is linear in t there; hence D²(t) is a quadratic in t on each
+ * such piece, with leading coefficient −4π²: concave. A concave function on an interval has its minimum at an
+ * end, so the minimum over all t is attained at one of the m·n events, and it suffices to evaluate D² there.
+ * This class does that directly: for each pair (i, j) it merges Θ_A seen from vertex i with Θ_B seen from
+ * vertex j (O(m + n)), so the whole is O(m·n·(m + n)), simpler than Arkin's O(mn log mn) and exact. D² at an
+ * event is computed as a variance in two passes (mean first, then the mean square deviation), which keeps a
+ * distance of similar shapes at rounding level instead of the √(rounding) a one-pass E[f²] − E[f]² gives.
+ *
+ * <h2>Promises</h2>
+ * <ul>
+ *   <li><b>Outer rings only</b>: holes are ignored (the turning function is defined for one closed curve).</li>
+ *   <li>Each ring is normalized first: counter-clockwise, repeated points removed, collinear vertices (turn at
+ *       most 1e-12 rad) removed; so the start vertex, the orientation and redundant vertices of the input do not
+ *       matter.</li>
+ *   <li>Breakpoints of the two functions closer than {@value #SNAP} of the perimeter are taken as coincident.
+ *       Without that, D behaves like the square root of the coordinate rounding (a square against its own
+ *       rotated copy would give about 1e-8 instead of 0). The change it can make to D² is at most
+ *       {@value #SNAP}·(2π)² per merged pair of breakpoints.</li>
+ *   <li>Inputs are not modified. Instances are immutable and thread-safe.</li>
+ * </ul>
+ *
+ * <h2>Bad input</h2>
+ * Every entry point throws {@code NullPointerException} for null, and {@code IllegalArgumentException} for an
+ * empty polygon, an outer ring of fewer than 3 distinct non-collinear vertices or of zero area, or a ring that is
+ * not simple in the sense that its total turning is not 2π (a self-crossing figure eight turns 0). Other
+ * self-intersecting rings are measured as their turning function is, without the metric's guarantees; invalid
+ * polygons are not otherwise rejected (checking validity is the caller's choice).
+ */
+public final class TurningFunctionDistance {
+    /** Breakpoints closer than this (as a fraction of the perimeter) count as one. */
+    public static final double SNAP = 1e-12;
+
+    private final RingTurning reference;
+
+    private TurningFunctionDistance(RingTurning reference) {
+        this.reference = reference;
+    }
+
+    /**
+     * The best alignment of two turning functions: the distance in radians, the shift t ∈ [0, 1) of the reference
+     * A's arc length against B's start, and the rotation θ ∈ (−π, π] that, added to A's directions (a
+     * counter-clockwise rotation of A by θ), best matches B.
+     */
+    public record Match(double distance, double shift, double rotation) {
+    }
+
+    /** Prepares the turning function of {@code reference}'s outer ring once, for many distances. */
+    public static TurningFunctionDistance of(Polygon reference) {
+        return new TurningFunctionDistance(prepare(reference, "reference"));
+    }
+
+    /** TFD(a, b) in radians. */
+    public static double distance(Polygon a, Polygon b) {
+        return match(prepare(a, "first"), prepare(b, "second")).distance();
+    }
+
+    /** The best alignment of a to b. */
+    public static Match match(Polygon a, Polygon b) {
+        return match(prepare(a, "first"), prepare(b, "second"));
+    }
+
+    /** TFD(reference, other) in radians. */
+    public double distance(Polygon other) {
+        return match(reference, prepare(other, "other")).distance();
+    }
+
+    /** The best alignment of the reference (as A) to other (as B). */
+    public Match match(Polygon other) {
+        return match(reference, prepare(other, "other"));
+    }
+
+    private static RingTurning prepare(Polygon p, String what) {
+        Objects.requireNonNull(p, what + " polygon");
+        if (p.isEmpty()) {
+            throw new IllegalArgumentException("The " + what + " polygon is empty");
+        }
+        return RingTurning.of(p.getExteriorRing(), what);
+    }
+
+    private static Match match(RingTurning a, RingTurning b) {
+        double best = Double.POSITIVE_INFINITY;
+        int bestI = 0;
+        int bestJ = 0;
+        double bestMean = 0;
+        for (int i = 0; i < a.m; i++) {
+            for (int j = 0; j < b.m; j++) {
+                double mean = sweep(a, i, b, j, 0.0, false);
+                double var = sweep(a, i, b, j, mean, true);
+                if (var < best) {
+                    best = var;
+                    bestI = i;
+                    bestJ = j;
+                    bestMean = mean;
+                }
+            }
+        }
+        double shift = a.pos[bestI] - b.pos[bestJ];
+        if (shift < 0) {
+            shift += 1.0;
+        }
+        if (shift >= 1.0) {
+            shift = 0.0;
+        }
+        return new Match(Math.sqrt(Math.max(0.0, best)), shift, RingTurning.turn(0.0, -bestMean));
+    }
+
+    /**
+     * One event: A seen from its vertex i against B seen from its vertex j, both starting at 0. Returns
+     * ∫(f − mu) ds if not squared, else ∫(f − mu)² ds, with f = Θ_A − Θ_B over one period (the integrand is
+     * 1-periodic because both functions rise by 2π per period, so any window of length 1 gives ∫₀¹).
+     */
+    private static double sweep(RingTurning a, int i, RingTurning b, int j, double mu, boolean squared) {
+        double pos = 0.0;
+        int ka = 0;
+        int kb = 0;
+        double sum = 0.0;
+        double a0 = a.pos[i];
+        double b0 = b.pos[j];
+        while (true) {
+            double na = ka + 1 < a.m ? a.pos[i + ka + 1] - a0 : 1.0;
+            double nb = kb + 1 < b.m ? b.pos[j + kb + 1] - b0 : 1.0;
+            double next = Math.min(na, nb);
+            if (next > 1.0 - SNAP) {
+                next = 1.0;
+            }
+            double len = next - pos;
+            if (len > 0) {
+                double f = a.theta[i + ka] - b.theta[j + kb] - mu;
+                sum += squared ? len * f * f : len * f;
+            }
+            if (next >= 1.0) {
+                return sum;
+            }
+            pos = next;
+            if (na <= next + SNAP) {
+                ka++;
+            }
+            if (nb <= next + SNAP) {
+                kb++;
+            }
+        }
+    }
+}

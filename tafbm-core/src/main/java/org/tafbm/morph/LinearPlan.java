@@ -1,0 +1,412 @@
+package org.tafbm.morph;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Optional;
+import org.locationtech.jts.algorithm.InteriorPointArea;
+import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.GeometryFactory;
+import org.locationtech.jts.geom.LineString;
+import org.locationtech.jts.geom.LinearRing;
+import org.locationtech.jts.geom.Polygon;
+import org.locationtech.jts.geom.PrecisionModel;
+import org.locationtech.jts.operation.overlayng.OverlayNG;
+import org.locationtech.jts.operation.overlayng.OverlayNGRobust;
+import org.locationtech.jts.operation.valid.IsValidOp;
+import org.tafbm.internal.InputChecks;
+
+/**
+ * The plan of {@link LinearMorpher}: everything that does not depend on g, as plain arrays. Immutable.
+ */
+final class LinearPlan implements MorphPlan {
+    /** Arc-length positions closer than this (fraction of the perimeter) are one sample point. */
+    private static final double MERGE = 1e-12;
+    /** Start pairs whose cost is within this relative amount of the best tie. */
+    private static final double TIE = 1e-9;
+
+    static final String INVALID_INTERMEDIATE = "invalid-intermediate";
+
+    private final Polygon a;
+    private final Polygon b;
+    private final GeometryFactory factory;
+    private final Pair shell;
+    private final Pair[] holes;
+    private final Lone[] loneHoles;
+
+    private LinearPlan(Polygon a, Polygon b, Pair shell, Pair[] holes, Lone[] loneHoles) {
+        this.a = a;
+        this.b = b;
+        this.factory = a.getFactory();
+        this.shell = shell;
+        this.holes = holes;
+        this.loneHoles = loneHoles;
+    }
+
+    /** a and b already checked by {@link InputChecks#polygon}. */
+    static LinearPlan of(Polygon detailed, Polygon generalized) {
+        // Private copies: the plan must not change if the caller later mutates its geometries.
+        Polygon a = (Polygon) detailed.copy();
+        Polygon b = (Polygon) generalized.copy();
+        Pair shell = Pair.of(ring(a.getExteriorRing()), ring(b.getExteriorRing()));
+
+        int na = a.getNumInteriorRing();
+        int nb = b.getNumInteriorRing();
+        GeometryFactory f = a.getFactory();
+        Polygon[] ha = new Polygon[na];
+        Polygon[] hb = new Polygon[nb];
+        for (int i = 0; i < na; i++) {
+            ha[i] = f.createPolygon(f.createLinearRing(a.getInteriorRingN(i).getCoordinates()));
+        }
+        for (int j = 0; j < nb; j++) {
+            hb[j] = f.createPolygon(f.createLinearRing(b.getInteriorRingN(j).getCoordinates()));
+        }
+        // Greedy one-to-one pairing by overlap area, largest first.
+        List<double[]> overlaps = new ArrayList<>();
+        for (int i = 0; i < na; i++) {
+            for (int j = 0; j < nb; j++) {
+                if (ha[i].getEnvelopeInternal().intersects(hb[j].getEnvelopeInternal())) {
+                    // OverlayNGRobust: JTS's overlay with snapping fallbacks, no TopologyException on valid rings
+                    double area = OverlayNGRobust.overlay(ha[i], hb[j], OverlayNG.INTERSECTION).getArea();
+                    if (area > 0) {
+                        overlaps.add(new double[] {area, i, j});
+                    }
+                }
+            }
+        }
+        overlaps.sort((p, q) -> Double.compare(q[0], p[0]));
+        boolean[] usedA = new boolean[na];
+        boolean[] usedB = new boolean[nb];
+        List<Pair> pairs = new ArrayList<>();
+        for (double[] o : overlaps) {
+            int i = (int) o[1];
+            int j = (int) o[2];
+            if (!usedA[i] && !usedB[j]) {
+                usedA[i] = true;
+                usedB[j] = true;
+                pairs.add(Pair.of(ring(a.getInteriorRingN(i)), ring(b.getInteriorRingN(j))));
+            }
+        }
+        List<Lone> lone = new ArrayList<>();
+        for (int i = 0; i < na; i++) {
+            if (!usedA[i]) {
+                lone.add(Lone.of(ha[i], ring(a.getInteriorRingN(i)), true));
+            }
+        }
+        for (int j = 0; j < nb; j++) {
+            if (!usedB[j]) {
+                lone.add(Lone.of(hb[j], ring(b.getInteriorRingN(j)), false));
+            }
+        }
+        return new LinearPlan(a, b, shell, pairs.toArray(new Pair[0]), lone.toArray(new Lone[0]));
+    }
+
+    @Override
+    public Polygon detailed() {
+        return a;
+    }
+
+    @Override
+    public Polygon generalized() {
+        return b;
+    }
+
+    @Override
+    public Optional<String> fallback() {
+        return Optional.empty();
+    }
+
+    @Override
+    public MorphResult evaluate(double g) {
+        InputChecks.g(g);
+        if (g == 1.0) {
+            return MorphResult.ok((Polygon) a.copy(), g);
+        }
+        if (g == 0.0) {
+            return MorphResult.ok((Polygon) b.copy(), g);
+        }
+        PrecisionModel pm = factory.getPrecisionModel();
+        LinearRing outer = factory.createLinearRing(shell.at(g, pm, false));
+        LinearRing[] inner = new LinearRing[holes.length + loneHoles.length];
+        for (int h = 0; h < holes.length; h++) {
+            inner[h] = factory.createLinearRing(holes[h].at(g, pm, true));
+        }
+        for (int h = 0; h < loneHoles.length; h++) {
+            inner[holes.length + h] = factory.createLinearRing(loneHoles[h].at(g, pm));
+        }
+        Polygon mid = factory.createPolygon(outer, inner);
+        if (IsValidOp.isValid(mid)) {
+            return MorphResult.ok(mid, g);
+        }
+        return MorphResult.fallback((Polygon) (g >= 0.5 ? a : b).copy(), g, INVALID_INTERMEDIATE);
+    }
+
+    @Override
+    public String toString() {
+        return "LinearPlan[" + shell.ax.length + " shell points, " + holes.length + " paired holes, "
+                + loneHoles.length + " unpaired holes]";
+    }
+
+    /** A ring's vertices, counter-clockwise, without repeated points or the closing point: {x[], y[]}. */
+    static double[][] ring(LineString ring) {
+        Coordinate[] c = ring.getCoordinates();
+        double[] x = new double[c.length];
+        double[] y = new double[c.length];
+        int k = 0;
+        for (Coordinate p : c) {
+            if (k == 0 || p.x != x[k - 1] || p.y != y[k - 1]) {
+                x[k] = p.x;
+                y[k] = p.y;
+                k++;
+            }
+        }
+        while (k > 1 && x[k - 1] == x[0] && y[k - 1] == y[0]) {
+            k--;
+        }
+        double area2 = 0;
+        for (int i = 1; i + 1 < k; i++) {
+            area2 += (x[i] - x[0]) * (y[i + 1] - y[0]) - (x[i + 1] - x[0]) * (y[i] - y[0]);
+        }
+        double[] ox = new double[k];
+        double[] oy = new double[k];
+        for (int i = 0; i < k; i++) {
+            int src = area2 >= 0 ? i : (k - i) % k;
+            ox[i] = x[src];
+            oy[i] = y[src];
+        }
+        return new double[][] {ox, oy};
+    }
+
+    private static Coordinate precise(double x, double y, PrecisionModel pm) {
+        Coordinate c = new Coordinate(x, y);
+        pm.makePrecise(c);
+        return c;
+    }
+
+    /** Two rings resampled at the union of their vertices' arc-length positions, in corresponding order. */
+    static final class Pair {
+        final double[] ax;
+        final double[] ay;
+        final double[] bx;
+        final double[] by;
+
+        private Pair(double[] ax, double[] ay, double[] bx, double[] by) {
+            this.ax = ax;
+            this.ay = ay;
+            this.bx = bx;
+            this.by = by;
+        }
+
+        /** The closed ring at g; reversed (clockwise) for a hole. */
+        Coordinate[] at(double g, PrecisionModel pm, boolean reverse) {
+            int k = ax.length;
+            double h = 1.0 - g;
+            Coordinate[] c = new Coordinate[k + 1];
+            for (int i = 0; i < k; i++) {
+                int src = reverse ? (k - i) % k : i;
+                c[i] = precise(g * ax[src] + h * bx[src], g * ay[src] + h * by[src], pm);
+            }
+            c[k] = c[0].copy();
+            return c;
+        }
+
+        static Pair of(double[][] ra, double[][] rb) {
+            Ring ringA = new Ring(ra[0], ra[1]);
+            Ring ringB = new Ring(rb[0], rb[1]);
+            double[][] cost = new double[ringA.m][ringB.m];
+            double best = Double.POSITIVE_INFINITY;
+            for (int i = 0; i < ringA.m; i++) {
+                for (int j = 0; j < ringB.m; j++) {
+                    cost[i][j] = sweep(ringA, i, ringB, j, null);
+                    best = Math.min(best, cost[i][j]);
+                }
+            }
+            double scale = ringA.perimeter * ringA.perimeter;
+            double limit = best + TIE * Math.max(best, 1e-9 * scale);
+            int bi = -1;
+            int bj = -1;
+            for (int i = 0; i < ringA.m; i++) {
+                for (int j = 0; j < ringB.m; j++) {
+                    if (cost[i][j] <= limit && (bi < 0 || before(ringA, i, ringB, j, ringA, bi, ringB, bj))) {
+                        bi = i;
+                        bj = j;
+                    }
+                }
+            }
+            List<double[]> pts = new ArrayList<>(ringA.m + ringB.m);
+            sweep(ringA, bi, ringB, bj, pts);
+            int k = pts.size();
+            double[] ax = new double[k];
+            double[] ay = new double[k];
+            double[] bx = new double[k];
+            double[] by = new double[k];
+            for (int i = 0; i < k; i++) {
+                double[] p = pts.get(i);
+                ax[i] = p[0];
+                ay[i] = p[1];
+                bx[i] = p[2];
+                by[i] = p[3];
+            }
+            return new Pair(ax, ay, bx, by);
+        }
+
+        /** Lexicographic order of start pairs by (a's start x, y, b's start x, y). */
+        private static boolean before(Ring ra, int i, Ring rb, int j, Ring sa, int si, Ring sb, int sj) {
+            int c = Double.compare(ra.x[i], sa.x[si]);
+            if (c == 0) {
+                c = Double.compare(ra.y[i], sa.y[si]);
+            }
+            if (c == 0) {
+                c = Double.compare(rb.x[j], sb.x[sj]);
+            }
+            if (c == 0) {
+                c = Double.compare(rb.y[j], sb.y[sj]);
+            }
+            return c < 0;
+        }
+
+        /**
+         * Walks a from its vertex i and b from its vertex j over the union of their arc-length positions. Returns
+         * ∫₀¹ |p_a(s) − p_b(s)|² ds (exact: on each piece the difference d(s) is linear, and the integral of
+         * |d|² over a piece of length L is L·(|d₀|² + d₀·d₁ + |d₁|²)/3). If {@code out} is not null, adds the
+         * corresponding point pairs {ax, ay, bx, by} (absolute coordinates) to it.
+         */
+        private static double sweep(Ring ra, int i, Ring rb, int j, List<double[]> out) {
+            double a0 = ra.pos[i];
+            double b0 = rb.pos[j];
+            int ka = 0;
+            int kb = 0;
+            double s = 0;
+            double cost = 0;
+            double px = ra.x[i] - rb.x[j];
+            double py = ra.y[i] - rb.y[j];
+            if (out != null) {
+                out.add(new double[] {ra.x[i], ra.y[i], rb.x[j], rb.y[j]});
+            }
+            while (true) {
+                double na = ka + 1 < ra.m ? ra.pos[i + ka + 1] - a0 : 1.0;
+                double nb = kb + 1 < rb.m ? rb.pos[j + kb + 1] - b0 : 1.0;
+                double next = Math.min(na, nb);
+                boolean last = next > 1.0 - MERGE;
+                if (last) {
+                    next = 1.0;
+                }
+                boolean stepA = last || na <= next + MERGE;
+                boolean stepB = last || nb <= next + MERGE;
+                double pax;
+                double pay;
+                double pbx;
+                double pby;
+                if (stepA) {
+                    int v = last ? i : (i + ka + 1) % ra.m; // the last point is the start again
+                    pax = ra.x[v];
+                    pay = ra.y[v];
+                } else {
+                    double u = (next - (ra.pos[i + ka] - a0)) / (na - (ra.pos[i + ka] - a0));
+                    int v0 = (i + ka) % ra.m;
+                    int v1 = (i + ka + 1) % ra.m;
+                    pax = ra.x[v0] + u * (ra.x[v1] - ra.x[v0]);
+                    pay = ra.y[v0] + u * (ra.y[v1] - ra.y[v0]);
+                }
+                if (stepB) {
+                    int v = last ? j : (j + kb + 1) % rb.m;
+                    pbx = rb.x[v];
+                    pby = rb.y[v];
+                } else {
+                    double u = (next - (rb.pos[j + kb] - b0)) / (nb - (rb.pos[j + kb] - b0));
+                    int v0 = (j + kb) % rb.m;
+                    int v1 = (j + kb + 1) % rb.m;
+                    pbx = rb.x[v0] + u * (rb.x[v1] - rb.x[v0]);
+                    pby = rb.y[v0] + u * (rb.y[v1] - rb.y[v0]);
+                }
+                double dx = pax - pbx;
+                double dy = pay - pby;
+                double len = next - s;
+                cost += len * (px * px + py * py + px * dx + py * dy + dx * dx + dy * dy) / 3.0;
+                if (last) {
+                    return cost;
+                }
+                if (out != null) {
+                    out.add(new double[] {pax, pay, pbx, pby});
+                }
+                px = dx;
+                py = dy;
+                s = next;
+                if (stepA) {
+                    ka++;
+                }
+                if (stepB) {
+                    kb++;
+                }
+            }
+        }
+    }
+
+    /** A ring's vertices with their normalized arc-length positions, doubled like a turning function. */
+    private static final class Ring {
+        final int m;
+        final double[] x;
+        final double[] y;
+        /** pos[k], k = 0 … 2m: arc length at vertex k over the perimeter; pos[k + m] = pos[k] + 1. */
+        final double[] pos;
+        final double perimeter;
+
+        Ring(double[] x, double[] y) {
+            this.m = x.length;
+            this.x = x;
+            this.y = y;
+            this.pos = new double[2 * m + 1];
+            double cum = 0;
+            double[] c = new double[m];
+            for (int k = 0; k < m; k++) {
+                c[k] = cum;
+                int k1 = (k + 1) % m;
+                cum += Math.hypot(x[k1] - x[k], y[k1] - y[k]);
+            }
+            this.perimeter = cum;
+            for (int k = 0; k < m; k++) {
+                pos[k] = c[k] / cum;
+                pos[k + m] = pos[k] + 1.0;
+            }
+            pos[m] = 1.0;
+            pos[2 * m] = 2.0;
+        }
+    }
+
+    /** A hole on one side only, shrinking to (from a) or growing from (to b) its centre. */
+    static final class Lone {
+        final double cx;
+        final double cy;
+        final double[] x;
+        final double[] y;
+        final boolean ofA;
+
+        private Lone(double cx, double cy, double[] x, double[] y, boolean ofA) {
+            this.cx = cx;
+            this.cy = cy;
+            this.x = x;
+            this.y = y;
+            this.ofA = ofA;
+        }
+
+        static Lone of(Polygon hole, double[][] ring, boolean ofA) {
+            Coordinate c = hole.getCentroid().getCoordinate();
+            if (c == null || !hole.contains(hole.getFactory().createPoint(c))) {
+                c = InteriorPointArea.getInteriorPoint(hole);
+            }
+            return new Lone(c.x, c.y, ring[0], ring[1], ofA);
+        }
+
+        /** The closed ring at g, clockwise. */
+        Coordinate[] at(double g, PrecisionModel pm) {
+            double f = ofA ? g : 1.0 - g;
+            int k = x.length;
+            Coordinate[] c = new Coordinate[k + 1];
+            for (int i = 0; i < k; i++) {
+                int src = (k - i) % k;
+                c[i] = precise(cx + f * (x[src] - cx), cy + f * (y[src] - cy), pm);
+            }
+            c[k] = c[0].copy();
+            return c;
+        }
+    }
+}
