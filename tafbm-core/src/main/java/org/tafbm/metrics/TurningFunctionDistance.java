@@ -33,8 +33,9 @@ import org.locationtech.jts.geom.Polygon;
  * end, so the minimum over all t is attained at one of the m·n events, and it suffices to evaluate D² there.
  * This class does that directly: for each pair (i, j) it merges Θ_A seen from vertex i with Θ_B seen from
  * vertex j (O(m + n)), so the whole is O(m·n·(m + n)), simpler than Arkin's O(mn log mn) and exact. D² at an
- * event is computed as a variance in two passes (mean first, then the mean square deviation), which keeps a
- * distance of similar shapes at rounding level instead of the √(rounding) a one-pass E[f²] − E[f]² gives.
+ * event is computed as a variance of f − c, c the value of f on the first piece of the event (where the two
+ * aligned breakpoints start): for similar shapes f − c is nearly 0, so the distance stays at rounding level
+ * instead of the √(rounding) that E[f²] − E[f]² on raw angles gives.
  *
  * <h2>Promises</h2>
  * <ul>
@@ -112,15 +113,16 @@ public final class TurningFunctionDistance {
         int bestI = 0;
         int bestJ = 0;
         double bestMean = 0;
+        double[] moments = new double[2];
         for (int i = 0; i < a.m; i++) {
             for (int j = 0; j < b.m; j++) {
-                double mean = sweep(a, i, b, j, 0.0, false);
-                double var = sweep(a, i, b, j, mean, true);
+                sweep(a, i, b, j, moments);
+                double var = moments[1] - moments[0] * moments[0];
                 if (var < best) {
                     best = var;
                     bestI = i;
                     bestJ = j;
-                    bestMean = mean;
+                    bestMean = a.theta[i] - b.theta[j] + moments[0];
                 }
             }
         }
@@ -135,17 +137,21 @@ public final class TurningFunctionDistance {
     }
 
     /**
-     * One event: A seen from its vertex i against B seen from its vertex j, both starting at 0. Returns
-     * ∫(f − mu) ds if not squared, else ∫(f − mu)² ds, with f = Θ_A − Θ_B over one period (the integrand is
-     * 1-periodic because both functions rise by 2π per period, so any window of length 1 gives ∫₀¹).
+     * One event: A seen from its vertex i against B seen from its vertex j, both starting at 0. Puts ∫(f − c) ds
+     * and ∫(f − c)² ds into {@code out}, with f = Θ_A − Θ_B over one period (1-periodic because both functions
+     * rise by 2π per period, so any window of length 1 gives ∫₀¹) and c = f on the first piece, where the two
+     * aligned breakpoints start. Centring on c keeps the one-pass variance ∫(f − c)² − (∫(f − c))² free of
+     * cancellation where it matters, for similar shapes (f nearly constant, so f − c nearly 0).
      */
-    private static double sweep(RingTurning a, int i, RingTurning b, int j, double mu, boolean squared) {
+    private static void sweep(RingTurning a, int i, RingTurning b, int j, double[] out) {
         double pos = 0.0;
         int ka = 0;
         int kb = 0;
-        double sum = 0.0;
+        double s1 = 0.0;
+        double s2 = 0.0;
         double a0 = a.pos[i];
         double b0 = b.pos[j];
+        double c = a.theta[i] - b.theta[j];
         while (true) {
             double na = ka + 1 < a.m ? a.pos[i + ka + 1] - a0 : 1.0;
             double nb = kb + 1 < b.m ? b.pos[j + kb + 1] - b0 : 1.0;
@@ -155,11 +161,14 @@ public final class TurningFunctionDistance {
             }
             double len = next - pos;
             if (len > 0) {
-                double f = a.theta[i + ka] - b.theta[j + kb] - mu;
-                sum += squared ? len * f * f : len * f;
+                double f = a.theta[i + ka] - b.theta[j + kb] - c;
+                s1 += len * f;
+                s2 += len * f * f;
             }
             if (next >= 1.0) {
-                return sum;
+                out[0] = s1;
+                out[1] = s2;
+                return;
             }
             pos = next;
             if (na <= next + SNAP) {

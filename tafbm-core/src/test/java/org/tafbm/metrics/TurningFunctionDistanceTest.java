@@ -301,10 +301,18 @@ class TurningFunctionDistanceTest {
         assertThat(ac).isLessThanOrEqualTo(ab + bc + 1e-9);
     }
 
+    /**
+     * Similar copies: rotated, scaled, translated, restarted and reversed. The copy is computed in doubles, so it
+     * is similar only up to rounding, and TFD grows like the square root of a breakpoint's displacement: a
+     * translation by 10^k sizes of the polygon displaces breakpoints by about 10^(k − 16) of the perimeter. The
+     * translation is therefore up to 1000 sizes (10^-13, below the class's snap of 1e-12), where 0 within 1e-9
+     * is a fair demand; a 0.006-wide polygon moved 256 away is a different polygon at 1e-11 and measures 2e-6.
+     */
     @Property(tries = 300)
     void zeroForSimilarCopies(@ForAll("polygons") Polygon a, @ForAll @DoubleRange(min = -10, max = 10) double angle,
             @ForAll @DoubleRange(min = 0.01, max = 100) double scale,
-            @ForAll @DoubleRange(min = -1000, max = 1000) double dx) {
+            @ForAll @DoubleRange(min = -1000, max = 1000) double sizes) {
+        double dx = sizes * scale;
         AffineTransformation t = AffineTransformation.rotationInstance(angle).scale(scale, scale).translate(dx, -dx / 3);
         Polygon copy = reversed(startAt(transform(a, t), 3));
         assertThat(TurningFunctionDistance.distance(a, copy)).isLessThan(1e-9);
