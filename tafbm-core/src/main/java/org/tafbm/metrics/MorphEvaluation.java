@@ -38,11 +38,12 @@ import org.tafbm.scale.ScaleMapping;
  *       {@value #DIRECTION_DEGREES}°.</li>
  *   <li><b>max_jump</b>: the largest, over the pairs, of H(Mid(g), Mid(g + {@value #JUMP_STEP})) / H(a, b), with H
  *       the discrete boundary Hausdorff distance of {@link MorphJump} and g − {@value #JUMP_STEP} in place of
- *       g + {@value #JUMP_STEP} where that exceeds 1. Pairs with H(a, b) = 0 are left out of it.</li>
+ *       g + {@value #JUMP_STEP} where that exceeds 1. Pairs whose a and b are the same shape (H(a, b) at most
+ *       {@link MorphJump#SAME_ENDS} of a's size) are left out of it.</li>
  *   <li><b>fallbacks</b>: how many results at g were {@link MorphResult#isFallback fallbacks}. Fallback results
  *       are otherwise measured like any other: they are what a map would show.</li>
  * </ul>
- * Fallback results count in every column as what they are. A pair whose plan fails ({@link MorphInputException}
+ * A pair whose plan fails ({@link MorphInputException}
  * or any other exception), whose WKT cannot be read, or whose evaluation throws, is left out of every row and
  * listed in {@link Result#failures()} with its id and reason: nothing is dropped silently.
  *
@@ -185,7 +186,7 @@ public final class MorphEvaluation {
                 TurningFunctionDistance tfdB = TurningFunctionDistance.of(b);
                 boolean rectPair = endsRect.test(a) && endsRect.test(b);
                 DirectionsKept directions = DirectionsKept.of(a, b, DIRECTION_DEGREES);
-                double ends = MorphJump.hausdorff(a, b);
+                double ends = MorphJump.endsDistance(plan);
                 for (int k = 0; k < ng; k++) {
                     double g = gs[k];
                     MorphResult r = plan.evaluate(g);

@@ -35,9 +35,14 @@ public final class MorphJump {
         return DiscreteHausdorffDistance.distance(x, y, DENSIFY_FRACTION);
     }
 
+    /** Ends closer than this fraction of a's envelope diagonal count as the same shape: nothing to jump in. */
+    public static final double SAME_ENDS = 1e-6;
+
     /**
      * hausdorff(at(g), at(g')) / hausdorff(a, b) with g' = g + step, or g − step where g + step exceeds 1.
-     * NaN when a and b coincide (hausdorff(a, b) = 0).
+     * NaN when a and b are the same shape (hausdorff(a, b) at most {@value #SAME_ENDS} of a's envelope diagonal,
+     * e.g. one ring restarted at another vertex, where the discrete distance is rounding, 1e-10, and the ratio
+     * would be noise).
      *
      * @param step in (0, 1]
      * @throws IllegalArgumentException for g outside [0, 1] or a step outside (0, 1]
@@ -47,14 +52,20 @@ public final class MorphJump {
         if (!(step > 0 && step <= 1)) {
             throw new IllegalArgumentException("Step must be in (0, 1], not " + step);
         }
-        double ends = hausdorff(plan.detailed(), plan.generalized());
-        return relative(plan, g, step, ends);
+        return relative(plan, g, step, endsDistance(plan));
     }
 
-    /** As {@link #relative(MorphPlan, double, double)} with hausdorff(a, b) already known. */
+    /** hausdorff(a, b), or NaN when a and b are the same shape (see {@link #relative}). */
+    static double endsDistance(MorphPlan plan) {
+        double ends = hausdorff(plan.detailed(), plan.generalized());
+        double size = plan.detailed().getEnvelopeInternal().getDiameter();
+        return ends > SAME_ENDS * size ? ends : Double.NaN;
+    }
+
+    /** As {@link #relative(MorphPlan, double, double)} with {@link #endsDistance} already known. */
     static double relative(MorphPlan plan, double g, double step, double ends) {
         double g2 = g + step <= 1.0 ? g + step : g - step;
-        if (!(ends > 0)) {
+        if (Double.isNaN(ends)) {
             return Double.NaN;
         }
         return hausdorff(plan.at(g), plan.at(g2)) / ends;

@@ -116,7 +116,9 @@ public final class TurningFunctionDistance {
         double[] moments = new double[2];
         for (int i = 0; i < a.m; i++) {
             for (int j = 0; j < b.m; j++) {
-                sweep(a, i, b, j, moments);
+                if (!sweep(a, i, b, j, best, moments)) {
+                    continue;
+                }
                 double var = moments[1] - moments[0] * moments[0];
                 if (var < best) {
                     best = var;
@@ -142,8 +144,13 @@ public final class TurningFunctionDistance {
      * rise by 2π per period, so any window of length 1 gives ∫₀¹) and c = f on the first piece, where the two
      * aligned breakpoints start. Centring on c keeps the one-pass variance ∫(f − c)² − (∫(f − c))² free of
      * cancellation where it matters, for similar shapes (f nearly constant, so f − c nearly 0).
+     *
+     * <p>Returns false, early, once the event cannot beat {@code best}: after a prefix of length p with sums
+     * S₁ = ∫(f − c), S₂ = ∫(f − c)², the whole variance is at least S₂ − S₁²/p (p times the prefix's own
+     * variance, by Cauchy-Schwarz on the rest), so if that exceeds best the event is not the minimum. This prunes
+     * most events without changing the result.
      */
-    private static void sweep(RingTurning a, int i, RingTurning b, int j, double[] out) {
+    private static boolean sweep(RingTurning a, int i, RingTurning b, int j, double best, double[] out) {
         double pos = 0.0;
         int ka = 0;
         int kb = 0;
@@ -168,7 +175,10 @@ public final class TurningFunctionDistance {
             if (next >= 1.0) {
                 out[0] = s1;
                 out[1] = s2;
-                return;
+                return true;
+            }
+            if (s2 - s1 * s1 / next > best) {
+                return false;
             }
             pos = next;
             if (na <= next + SNAP) {

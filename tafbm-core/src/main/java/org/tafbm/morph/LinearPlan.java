@@ -216,12 +216,12 @@ final class LinearPlan implements MorphPlan {
             double best = Double.POSITIVE_INFINITY;
             for (int i = 0; i < ringA.m; i++) {
                 for (int j = 0; j < ringB.m; j++) {
-                    cost[i][j] = sweep(ringA, i, ringB, j, null);
+                    // a sweep stops once it exceeds the tie limit of the best so far: it cannot be chosen
+                    cost[i][j] = sweep(ringA, i, ringB, j, best + TIE * Math.max(best, 1e-9 * scaleOf(ringA)), null);
                     best = Math.min(best, cost[i][j]);
                 }
             }
-            double scale = ringA.perimeter * ringA.perimeter;
-            double limit = best + TIE * Math.max(best, 1e-9 * scale);
+            double limit = best + TIE * Math.max(best, 1e-9 * scaleOf(ringA));
             int bi = -1;
             int bj = -1;
             for (int i = 0; i < ringA.m; i++) {
@@ -233,7 +233,7 @@ final class LinearPlan implements MorphPlan {
                 }
             }
             List<double[]> pts = new ArrayList<>(ringA.m + ringB.m);
-            sweep(ringA, bi, ringB, bj, pts);
+            sweep(ringA, bi, ringB, bj, Double.POSITIVE_INFINITY, pts);
             int k = pts.size();
             double[] ax = new double[k];
             double[] ay = new double[k];
@@ -247,6 +247,10 @@ final class LinearPlan implements MorphPlan {
                 by[i] = p[3];
             }
             return new Pair(ax, ay, bx, by);
+        }
+
+        private static double scaleOf(Ring r) {
+            return r.perimeter * r.perimeter;
         }
 
         /** Lexicographic order of start pairs by (a's start x, y, b's start x, y). */
@@ -268,9 +272,10 @@ final class LinearPlan implements MorphPlan {
          * Walks a from its vertex i and b from its vertex j over the union of their arc-length positions. Returns
          * ∫₀¹ |p_a(s) − p_b(s)|² ds (exact: on each piece the difference d(s) is linear, and the integral of
          * |d|² over a piece of length L is L·(|d₀|² + d₀·d₁ + |d₁|²)/3). If {@code out} is not null, adds the
-         * corresponding point pairs {ax, ay, bx, by} (absolute coordinates) to it.
+         * corresponding point pairs {ax, ay, bx, by} (absolute coordinates) to it. Stops early, returning +∞,
+         * once the cost (a sum of non-negative terms) exceeds {@code limit}.
          */
-        private static double sweep(Ring ra, int i, Ring rb, int j, List<double[]> out) {
+        private static double sweep(Ring ra, int i, Ring rb, int j, double limit, List<double[]> out) {
             double a0 = ra.pos[i];
             double b0 = rb.pos[j];
             int ka = 0;
@@ -324,6 +329,9 @@ final class LinearPlan implements MorphPlan {
                 cost += len * (px * px + py * py + px * dx + py * dy + dx * dx + dy * dy) / 3.0;
                 if (last) {
                     return cost;
+                }
+                if (cost > limit) {
+                    return Double.POSITIVE_INFINITY;
                 }
                 if (out != null) {
                     out.add(new double[] {pax, pay, pbx, pby});
