@@ -1,0 +1,128 @@
+package org.tafbm.geotools.internal;
+
+import java.util.ArrayList;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Set;
+import org.geotools.api.data.Query;
+import org.geotools.api.filter.Filter;
+import org.geotools.api.filter.FilterFactory;
+import org.geotools.api.filter.expression.Expression;
+import org.geotools.api.filter.expression.PropertyName;
+import org.geotools.api.filter.spatial.BBOX;
+import org.geotools.api.geometry.BoundingBox;
+import org.geotools.factory.CommonFactoryFinder;
+import org.geotools.filter.visitor.DuplicatingFilterVisitor;
+import org.geotools.geometry.jts.ReferencedEnvelope;
+import org.geotools.util.factory.Hints;
+
+/**
+ * What {@code tafbm:Morph.invertQuery} does to the renderer's query, so that every building whose detailed,
+ * generalized or morphed shape can be in view is fetched, with both of its geometries, exactly:
+ *
+ * <ol>
+ *   <li><b>Properties.</b> When the query lists properties (StreamingRenderer lists the style's attributes,
+ *       which name only the default geometry), the generalized attribute and, if named, the detailed attribute
+ *       are added. A query for all properties is left so.</li>
+ *   <li><b>Bounding boxes.</b> Every BBOX in the filter (the renderer's view, possibly one per wrapped world
+ *       copy) on property P becomes {@code BBOX(P, E') OR BBOX(generalized, E') [OR BBOX(detailed, E')]}, where
+ *       E' is the box widened on every side by {@value #MARGIN_SHARE} × its longer side. The OR keeps a building
+ *       whose b is in view though its a is not (exactly what is drawn at g = 0); the margin covers a morph that
+ *       lies between a and b. Why a share of the view: at an intermediate scale (T_a &lt; T &lt; T_b) the view
+ *       is at least 256 px × 0.28 mm × T_a wide (717 m for a 256-pixel tile at 1:10,000), so the margin is at
+ *       least 36 m there, more than the largest distance between a and b in the bundled NLS Helsinki pairs
+ *       (discrete Hausdorff distance 35.0 m, largest envelope edge offset 26.8 m over 574 pairs). The share is
+ *       unit-free, so it works in metres, feet and degrees alike.</li>
+ *   <li><b>Hints.</b> Geometry generalization / simplification hints (which StreamingRenderer sets when the
+ *       store supports them) are removed: the morph needs the real footprints, and a plan made of simplified
+ *       ones would change with every zoom level and miss the plan cache.</li>
+ * </ol>
+ *
+ * <p>The given query is not changed; a new one is returned. Not API.
+ */
+public final class QueryInverter {
+    /** The margin added on each side of a view box, as a share of the box's longer side. */
+    public static final double MARGIN_SHARE = 0.05;
+
+    private static final FilterFactory FF = CommonFactoryFinder.getFilterFactory(null);
+
+    private QueryInverter() {
+    }
+
+    /**
+     * @param detailed the detailed attribute, or null for the default geometry
+     * @param generalized the generalized attribute
+     */
+    public static Query invert(Query target, String detailed, String generalized) {
+        Query q = new Query(target);
+        if (!target.retrieveAllProperties()) {
+            List<PropertyName> props = new ArrayList<>(target.getProperties());
+            addIfAbsent(props, generalized);
+            if (detailed != null) {
+                addIfAbsent(props, detailed);
+            }
+            q.setProperties(props);
+        }
+        Filter f = target.getFilter();
+        if (f != null) {
+            q.setFilter((Filter) f.accept(new Widening(detailed, generalized), null));
+        }
+        Hints hints = new Hints();
+        if (target.getHints() != null) {
+            hints.putAll(target.getHints());
+        }
+        hints.remove(Hints.GEOMETRY_GENERALIZATION);
+        hints.remove(Hints.GEOMETRY_SIMPLIFICATION);
+        hints.remove(Hints.GEOMETRY_DISTANCE);
+        q.setHints(hints);
+        return q;
+    }
+
+    private static void addIfAbsent(List<PropertyName> props, String name) {
+        for (PropertyName p : props) {
+            if (name.equals(p.getPropertyName())) {
+                return;
+            }
+        }
+        props.add(FF.property(name));
+    }
+
+    /** Rewrites each BBOX; copies everything else (DuplicatingFilterVisitor). */
+    static final class Widening extends DuplicatingFilterVisitor {
+        private final String detailed;
+        private final String generalized;
+
+        Widening(String detailed, String generalized) {
+            super(FF);
+            this.detailed = detailed;
+            this.generalized = generalized;
+        }
+
+        @Override
+        public Object visit(BBOX filter, Object extraData) {
+            BoundingBox box = filter.getBounds();
+            if (box == null || box.isEmpty()) {
+                return super.visit(filter, extraData);
+            }
+            double m = MARGIN_SHARE * Math.max(box.getWidth(), box.getHeight());
+            ReferencedEnvelope wide = new ReferencedEnvelope(box.getMinX() - m, box.getMaxX() + m,
+                    box.getMinY() - m, box.getMaxY() + m, box.getCoordinateReferenceSystem());
+            Set<String> names = new LinkedHashSet<>();
+            Expression e1 = filter.getExpression1();
+            List<Filter> parts = new ArrayList<>();
+            if (e1 instanceof PropertyName p) {
+                names.add(p.getPropertyName());
+            } else {
+                parts.add(FF.bbox(visit(e1, extraData), wide, filter.getMatchAction()));
+            }
+            names.add(generalized);
+            if (detailed != null) {
+                names.add(detailed);
+            }
+            for (String n : names) {
+                parts.add(FF.bbox(FF.property(n), wide, filter.getMatchAction()));
+            }
+            return parts.size() == 1 ? parts.get(0) : FF.or(parts);
+        }
+    }
+}
