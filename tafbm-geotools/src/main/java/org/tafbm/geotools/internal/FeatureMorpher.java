@@ -103,8 +103,8 @@ public final class FeatureMorpher {
             throw new ProcessException("tafbm:Morph: " + e.getMessage());
         }
         TafbmOptions o = settings.options();
-        this.context = strategies.apply(o).name() + "|delta=" + o.angleTolerance() + "|r=" + o.matchRadius() + "|"
-                + frames.id();
+        // everything a plan depends on besides the two geometries: the strategy, all its options, the frame
+        this.context = strategies.apply(o).name() + "|" + o + "|" + frames.id();
     }
 
     private String checkAttribute(String name, String param) {
