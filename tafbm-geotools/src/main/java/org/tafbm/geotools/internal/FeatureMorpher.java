@@ -16,6 +16,7 @@ import org.locationtech.jts.geom.MultiPolygon;
 import org.locationtech.jts.geom.Polygon;
 import org.locationtech.jts.geom.Polygonal;
 import org.locationtech.jts.io.WKBWriter;
+import org.tafbm.internal.InputChecks;
 import org.tafbm.morph.MorphInputException;
 import org.tafbm.morph.MorphPlan;
 import org.tafbm.morph.MorphResult;
@@ -158,8 +159,9 @@ public final class FeatureMorpher {
             if (g >= 1.0 || g <= 0.0) {
                 Geometry chosen = best(a, b, g);
                 if (chosen != (g >= 1.0 ? a : b)) {
-                    warn(f, "its " + (g >= 1.0 ? "detailed" : "generalized") + " geometry " + describe(g >= 1.0 ? a : b)
-                            + " is not usable", chosen, a);
+                    String role = g >= 1.0 ? "detailed" : "generalized";
+                    warn(f, "its " + role + " geometry is not usable (" + problem(g >= 1.0 ? a : b, role) + ")",
+                            chosen, a);
                 }
                 return shaped(chosen, false, a, b);
             }
@@ -225,9 +227,11 @@ public final class FeatureMorpher {
     }
 
     private void warn(SimpleFeature f, String why, Geometry chosen, Geometry a) {
-        String drawn = chosen == null ? "no geometry" : chosen == a ? "its detailed geometry" : "its generalized geometry";
-        log.log(f.getID(), Level.WARNING, "tafbm:Morph: feature " + f.getID() + " of " + schema.getTypeName()
-                + " is drawn with " + drawn + " unmorphed: " + why);
+        String drawn = chosen == null ? "is passed without a geometry"
+                : chosen == a ? "is drawn with its detailed geometry, unmorphed"
+                : "is drawn with its generalized geometry, unmorphed";
+        log.log(f.getID(), Level.WARNING, "tafbm:Morph: feature " + f.getID() + " of " + schema.getTypeName() + " "
+                + drawn + ": " + why);
     }
 
     private static Geometry geometry(SimpleFeature f, String name) {
@@ -252,14 +256,14 @@ public final class FeatureMorpher {
         return null;
     }
 
-    private static String describe(Geometry g) {
-        if (g == null) {
-            return "(null)";
+    /** Why a geometry is not a usable footprint, in the reason codes of the core's input checks. */
+    private static String problem(Geometry g, String role) {
+        try {
+            InputChecks.polygon(g, role);
+            return "ok-" + role;
+        } catch (MorphInputException e) {
+            return e.reason() + ": " + e.getMessage();
         }
-        if (g.isEmpty()) {
-            return "(empty " + g.getGeometryType() + ")";
-        }
-        return "(" + g.getGeometryType() + (g instanceof Polygonal && !g.isValid() ? ", invalid" : "") + ")";
     }
 
     /** The best geometry for g: the preferred one if usable, else the other if usable, else any present. */

@@ -1,6 +1,5 @@
 package org.tafbm.geotools.internal;
 
-import java.util.Locale;
 import org.geotools.process.ProcessException;
 import org.tafbm.morph.TafbmOptions;
 import org.tafbm.scale.ScaleMapping;
@@ -111,7 +110,7 @@ public final class MorphSettings {
         } else {
             String s = value.toString().trim();
             try {
-                t = Double.parseDouble(s.replace("_", "").toLowerCase(Locale.ROOT));
+                t = Double.parseDouble(s);
             } catch (NumberFormatException e) {
                 throw new ProcessException("tafbm:Morph: parameter scaleDenominator must be a number or a numeric "
                         + "string, not '" + value + "'");

@@ -1,0 +1,181 @@
+package org.tafbm.geotools;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.CyclicBarrier;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import java.util.concurrent.TimeUnit;
+import java.util.logging.Logger;
+import org.geotools.api.data.SimpleFeatureSource;
+import org.geotools.api.feature.simple.SimpleFeature;
+import org.geotools.api.filter.expression.Expression;
+import org.geotools.data.memory.MemoryDataStore;
+import org.geotools.data.simple.SimpleFeatureCollection;
+import org.geotools.data.simple.SimpleFeatureIterator;
+import org.geotools.filter.function.EnvFunction;
+import org.geotools.geometry.jts.ReferencedEnvelope;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.Test;
+import org.locationtech.jts.geom.Geometry;
+import org.locationtech.jts.geom.Polygon;
+import org.locationtech.jts.geom.util.AffineTransformation;
+import org.tafbm.geotools.internal.BoundedCache;
+import org.tafbm.geotools.internal.FeatureMorpher;
+import org.tafbm.geotools.internal.OnceLog;
+import org.tafbm.geotools.internal.PlanKey;
+import org.tafbm.morph.TafbmMorpher;
+import org.tafbm.scale.ScaleMapping;
+
+/**
+ * GeoServer renders many maps at once with one process instance and one parsed style: results must not depend
+ * on what other threads render, and the shared plan cache must stay bounded and never serve a stale plan.
+ */
+class ConcurrentRenderingTest {
+    private static final double[] SCALES = {12_000, 18_000, 25_000, 30_000, 37_000, 42_000, 46_000, 49_000};
+
+    @AfterEach
+    void clearEnv() {
+        EnvFunction.clearLocalValues();
+    }
+
+    private static Map<String, Geometry> geometries(Map<String, SimpleFeature> features) {
+        Map<String, Geometry> out = new LinkedHashMap<>();
+        features.forEach((id, f) -> out.put(id, (Geometry) f.getDefaultGeometry()));
+        return out;
+    }
+
+    @Test
+    void eightThreadsAtDifferentScalesGetWhatOneThreadGets() throws Exception {
+        SimpleFeatureSource source = NlsLayer.source(NlsLayer.store());
+        ReferencedEnvelope view = NlsLayer.view(NlsLayer.extent(), source.getSchema().getCoordinateReferenceSystem());
+        Expression tx = NlsLayer.transformation("/sld/tafbm-morph-sld10.sld"); // one parsed style for all threads
+
+        MorphProcess.sharedPlans().clear();
+        List<Map<String, Geometry>> expected = new ArrayList<>();
+        for (double s : SCALES) {
+            expected.add(geometries(NlsLayer.render(tx, source, view, s)));
+        }
+
+        MorphProcess.sharedPlans().clear(); // the threads race to fill it
+        ExecutorService pool = Executors.newFixedThreadPool(8);
+        CyclicBarrier start = new CyclicBarrier(8);
+        try {
+            List<Future<Integer>> results = new ArrayList<>();
+            for (int t = 0; t < 8; t++) {
+                int thread = t;
+                results.add(pool.submit(() -> {
+                    start.await(30, TimeUnit.SECONDS);
+                    int checked = 0;
+                    for (int round = 0; round < 3; round++) {
+                        int i = (thread + round) % SCALES.length;
+                        Map<String, Geometry> got = geometries(NlsLayer.render(tx, source, view, SCALES[i]));
+                        assertThat(got.keySet()).containsExactlyElementsOf(expected.get(i).keySet());
+                        for (Map.Entry<String, Geometry> e : got.entrySet()) {
+                            assertThat(e.getValue().equalsExact(expected.get(i).get(e.getKey())))
+                                    .as("%s at 1:%s on thread %d", e.getKey(), SCALES[i], thread).isTrue();
+                            checked++;
+                        }
+                    }
+                    return checked;
+                }));
+            }
+            int total = 0;
+            for (Future<Integer> f : results) {
+                total += f.get(120, TimeUnit.SECONDS);
+            }
+            assertThat(total).isEqualTo(8 * 3 * NlsLayer.pairs().size());
+        } finally {
+            pool.shutdownNow();
+        }
+        assertThat(MorphProcess.sharedPlans().size()).isLessThanOrEqualTo(MorphProcess.sharedPlans().capacity());
+    }
+
+    private static List<SimpleFeature> list(SimpleFeatureCollection c) {
+        List<SimpleFeature> out = new ArrayList<>();
+        try (SimpleFeatureIterator it = c.features()) {
+            while (it.hasNext()) {
+                out.add(it.next());
+            }
+        }
+        return out;
+    }
+
+    @Test
+    void aSmallCacheStaysBoundedUnderConcurrentUseAndResultsDoNotDependOnEviction() throws Exception {
+        BoundedCache<PlanKey, FeatureMorpher.PlanEntry> cache = new BoundedCache<>(16);
+        MorphProcess small = new MorphProcess(TafbmMorpher::new, cache,
+                new OnceLog(Logger.getLogger("test.small"), 100));
+        MemoryDataStore store = NlsLayer.store();
+        SimpleFeatureCollection data = NlsLayer.source(store).getFeatures();
+        ScaleMapping mapping = ScaleMapping.linear(10_000, 50_000);
+        ExecutorService pool = Executors.newFixedThreadPool(8);
+        try {
+            List<Future<?>> jobs = new ArrayList<>();
+            for (int t = 0; t < 8; t++) {
+                double scale = SCALES[t];
+                jobs.add(pool.submit(() -> {
+                    double g = mapping.g(scale);
+                    List<SimpleFeature> out = list(small.execute(data, "geom_50k", null, Double.toString(scale),
+                            10_000.0, 50_000.0, null, null, null));
+                    assertThat(out).hasSize(NlsLayer.pairs().size());
+                    for (int i = 0; i < out.size(); i += 23) { // a sample; every pair is checked elsewhere
+                        NlsLayer.Pair p = NlsLayer.pairs().get(i);
+                        Geometry expected = new TafbmMorpher().plan(p.a(), p.b()).at(g);
+                        assertThat(((Geometry) out.get(i).getDefaultGeometry()).equalsExact(expected)).isTrue();
+                    }
+                    assertThat(cache.size()).isLessThanOrEqualTo(16);
+                    return null;
+                }));
+            }
+            for (Future<?> f : jobs) {
+                f.get(120, TimeUnit.SECONDS);
+            }
+        } finally {
+            pool.shutdownNow();
+        }
+        assertThat(cache.size()).isBetween(1, 16);
+    }
+
+    @Test
+    void anEditedBuildingWithTheSameIdIsPlannedAfresh() throws Exception {
+        BoundedCache<PlanKey, FeatureMorpher.PlanEntry> cache = new BoundedCache<>(100);
+        MorphProcess process = new MorphProcess(TafbmMorpher::new, cache,
+                new OnceLog(Logger.getLogger("test.edit"), 100));
+        NlsLayer.Pair p = NlsLayer.pairs().get(7);
+        // the same feature id, the detailed footprint edited: turned by 3 degrees about its centroid
+        Polygon edited = (Polygon) AffineTransformation.rotationInstance(Math.toRadians(3),
+                p.a().getCentroid().getX(), p.a().getCentroid().getY()).transform(p.a());
+        var type = NlsLayer.type(NlsLayer.epsg("EPSG:3067", false), Polygon.class, true);
+        MemoryDataStore before = new MemoryDataStore(type);
+        before.addFeature(NlsLayer.feature(type, p.fid(), p.a(), p.b(), p.id(), p.iou()));
+        MemoryDataStore after = new MemoryDataStore(type);
+        after.addFeature(NlsLayer.feature(type, p.fid(), edited, p.b(), p.id(), p.iou()));
+
+        Geometry first = (Geometry) list(process.execute(before.getFeatureSource(NlsLayer.TYPE).getFeatures(),
+                "geom_50k", null, "30000", 10_000.0, 50_000.0, null, null, null)).get(0).getDefaultGeometry();
+        Geometry second = (Geometry) list(process.execute(after.getFeatureSource(NlsLayer.TYPE).getFeatures(),
+                "geom_50k", null, "30000", 10_000.0, 50_000.0, null, null, null)).get(0).getDefaultGeometry();
+
+        assertThat(first.equalsExact(new TafbmMorpher().plan(p.a(), p.b()).at(0.5))).isTrue();
+        assertThat(second.equalsExact(new TafbmMorpher().plan(edited, p.b()).at(0.5))).isTrue();
+        assertThat(second.equalsExact(first)).isFalse();
+        assertThat(cache.size()).isEqualTo(2);
+
+        // and the same pair under another id shares the plan
+        MemoryDataStore copy = new MemoryDataStore(type);
+        copy.addFeature(NlsLayer.feature(type, "buildings.other", p.a(), p.b(), p.id(), p.iou()));
+        list(process.execute(copy.getFeatureSource(NlsLayer.TYPE).getFeatures(), "geom_50k", null, "30000",
+                10_000.0, 50_000.0, null, null, null));
+        assertThat(cache.size()).isEqualTo(2);
+        // other options: another plan
+        list(process.execute(copy.getFeatureSource(NlsLayer.TYPE).getFeatures(), "geom_50k", null, "30000",
+                10_000.0, 50_000.0, null, 10.0, null));
+        assertThat(cache.size()).isEqualTo(3);
+    }
+}
