@@ -15,7 +15,6 @@
       <scope>runtime</scope>
       <excludes>
         <exclude>org.locationtech.jts:*</exclude>
-        <exclude>org.locationtech.jts.io:*</exclude>
       </excludes>
     </dependencySet>
   </dependencySets>
