@@ -47,6 +47,15 @@ import org.tafbm.morph.TafbmOptions;
  *
  * <p>{@link #invertQuery} makes the renderer fetch the generalized geometry too and widens the view box
  * (see {@link QueryInverter}).
+ *
+ * <p>How GeoTools 33.1 calls it (read in its sources): {@code ProcessFunction.evaluateInputs} converts each SLD
+ * parameter to the declared type before the process runs ({@code Converters.convert}; a value it cannot
+ * convert is an {@code InvalidParameterException} that never reaches the process), so
+ * {@code scaleDenominator} is declared as a String, which every number and text converts to, and is checked
+ * here with a message that names it. {@code ProcessFunction.evaluate} wraps a {@link ProcessException} in a
+ * RuntimeException that the renderer reports for the layer. The bean defines no {@code clipOnRenderingArea}
+ * method, so {@code RenderingProcess.clipOnRenderingArea} keeps its default, false: the renderer is not asked to
+ * clip the input to the view, which would cut the footprints before they are morphed.
  */
 @DescribeProcess(title = "Morph building footprints between scales (TAFBM)",
         description = "Draws each building morphed between its detailed footprint (at 1:detailedScale and larger "

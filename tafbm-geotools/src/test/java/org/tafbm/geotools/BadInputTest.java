@@ -112,15 +112,17 @@ class BadInputTest {
         assertThat(out.get("f.multiA").getDefaultGeometry()).isSameAs(high ? twoParts : pair.b());
         assertThat(out.get("f.none").getDefaultGeometry()).isNull();
         // the other attributes pass through
-        for (String fid : cases().keySet()) {
-            assertThat(out.get(fid).getAttribute("nls_id")).isEqualTo(fid);
-            assertThat(out.get(fid).getAttribute("geom_50k")).isSameAs(cases().get(fid)[1] == null ? null
-                    : layerValue(out.get(fid)));
+        for (Map.Entry<String, Geometry[]> c : cases().entrySet()) {
+            SimpleFeature f = out.get(c.getKey());
+            assertThat(f.getAttribute("nls_id")).isEqualTo(c.getKey());
+            Geometry b = c.getValue()[1];
+            Object drawnB = f.getAttribute("geom_50k");
+            if (b == null) {
+                assertThat(drawnB).isNull();
+            } else {
+                assertThat(((Geometry) drawnB).equalsExact(b)).isTrue();
+            }
         }
-    }
-
-    private static Object layerValue(SimpleFeature f) {
-        return f.getAttribute("geom_50k");
     }
 
     @Test
@@ -141,6 +143,30 @@ class BadInputTest {
         assertThat(logs.messages()).anyMatch(m -> m.contains("f.bowtieA") && m.contains("invalid-detailed")
                 && m.contains("generalized geometry"));
         assertThat(logs.messages()).anyMatch(m -> m.contains("f.multiA") && m.contains("multipart-detailed"));
+    }
+
+    /** The core's own fallbacks for an intermediate shape (3 of the 574 NLS pairs at g = 0.5) are drawn and logged. */
+    @Test
+    void morphFallbacksAreDrawnAndLoggedOnceAtInfo() throws Exception {
+        SimpleFeatureCollection data = NlsLayer.store().getFeatureSource(NlsLayer.TYPE).getFeatures();
+        Map<String, String> fallbacks = new LinkedHashMap<>();
+        for (NlsLayer.Pair p : NlsLayer.pairs()) {
+            var r = new TafbmMorpher().plan(p.a(), p.b()).evaluate(0.5);
+            if (r.isFallback()) {
+                fallbacks.put(p.fid(), r.reason());
+            }
+        }
+        assertThat(fallbacks).isNotEmpty();
+        for (int round = 0; round < 2; round++) {
+            Map<String, SimpleFeature> out = run(process.execute(data, "geom_50k", null, "30000", 10_000.0,
+                    50_000.0, null, null, null));
+            assertThat(out).hasSize(NlsLayer.pairs().size());
+        }
+        assertThat(logs.records).hasSize(fallbacks.size());
+        assertThat(logs.records).allMatch(r -> r.getLevel() == Level.INFO);
+        fallbacks.forEach((fid, reason) -> assertThat(logs.count("feature " + fid + " ")).isEqualTo(1));
+        fallbacks.forEach((fid, reason) -> assertThat(logs.messages()).anyMatch(m -> m.contains(fid)
+                && m.contains(reason)));
     }
 
     @Test
@@ -186,7 +212,7 @@ class BadInputTest {
                 "geom_50k", null, "30000", 10_000.0, 50_000.0, null, null, null));
         for (NlsLayer.Pair p : NlsLayer.pairs().subList(0, 30)) {
             Geometry got = (Geometry) out.get(p.fid()).getDefaultGeometry();
-            assertThat(got).isInstanceOf(MultiPolygon.class);
+            assertThat((Object) got).isInstanceOf(MultiPolygon.class);
             assertThat(got.getNumGeometries()).isEqualTo(1);
             assertThat(got.getGeometryN(0).equalsExact(new TafbmMorpher().plan(p.a(), p.b()).at(0.5))).isTrue();
         }

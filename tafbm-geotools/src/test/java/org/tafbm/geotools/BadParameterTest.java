@@ -143,6 +143,21 @@ class BadParameterTest {
     }
 
     @Test
+    void aNonNumericScaleLiteralInAnSldIsRefusedByGeoToolsNamingTheParameter() {
+        // ProcessFunction.evaluateInputs converts each SLD parameter to the declared type (Double) before the
+        // process runs, so this one never reaches MorphProcess: GeoTools' own message names the parameter
+        FilterFactory ff = CommonFactoryFinder.getFilterFactory(null);
+        Expression f = ff.function("tafbm:Morph", new Expression[] {
+            ff.function("parameter", ff.literal("data")),
+            ff.function("parameter", ff.literal("generalizedGeometry"), ff.literal("geom_50k")),
+            ff.function("parameter", ff.literal("scaleDenominator"), ff.literal("30000")),
+            ff.function("parameter", ff.literal("detailedScale"), ff.literal("ten thousand")),
+            ff.function("parameter", ff.literal("generalizedScale"), ff.literal("50000"))});
+        assertThatThrownBy(() -> f.evaluate(data)).isInstanceOf(IllegalArgumentException.class)
+                .hasMessageContaining("ten thousand").hasMessageContaining("for parameter detailedScale");
+    }
+
+    @Test
     void throughTheSldFunctionTheProcessExceptionIsTheCause() {
         // ProcessFunction.evaluate wraps a ProcessException in a RuntimeException ("Failed to evaluate the
         // process function, error is: ..."), which the renderer logs for the layer
