@@ -151,11 +151,17 @@ class GeographicCrsTest {
             naive.add(Double.isNaN(dn) ? 180.0 : dn);
         }
         int n = NlsLayer.pairs().size();
+        distances.sort(null);
+        System.out.printf("EPSG:4326 at g=0.5: %d pairs, %d with another vertex count; max corner difference "
+                + "%.5f° (local frame), %.5f° (EPSG:3067); median / max distance %.4f / %.4f m; in degrees: %d of "
+                + "%d bent by more than 0.1°%n", n, vertexCountDiffers,
+                inLocal.stream().mapToDouble(Double::doubleValue).max().orElse(0),
+                inProjected.stream().mapToDouble(Double::doubleValue).max().orElse(0),
+                distances.get(n / 2), distances.get(n - 1), naive.stream().filter(d -> d > 0.1).count(), n);
         // a local frame distorts a 100 m footprint by ~3e-5 at 60° N, i.e. angles by well under 0.01°
         assertThat(vertexCountDiffers).as("pairs whose morph has another vertex count").isLessThanOrEqualTo(n / 100);
         assertThat(inLocal).allMatch(d -> d < 0.01);
         assertThat(inProjected).allMatch(d -> d < 0.01);
-        distances.sort(null);
         assertThat(distances.get(distances.size() / 2)).as("median distance to the morph on the ground, m")
                 .isLessThan(0.01);
         // morphing degrees (x stretched by 1/cos 60° = 2) bends the corners: the check above can tell

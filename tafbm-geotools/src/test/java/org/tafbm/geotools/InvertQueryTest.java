@@ -177,6 +177,8 @@ class InvertQueryTest {
                 inView++;
             }
         }
+        System.out.printf("%s: b sticks out of a by %.2f m; morph in view at %d of 3 intermediate scales%n", fid,
+                offset, inView);
         assertThat(inView).as("scales at which the morph of " + fid + " is in view").isGreaterThan(0);
     }
 
