@@ -7,7 +7,8 @@
   <artifactId>tafbm-bench</artifactId>
   <name>tafbm-bench</name>
   <description>JMH benchmarks of TAFBM (plan, evaluate, scaling) against a copy floor, the linear baseline and
-    JTS simplification; built into target/benchmarks.jar (java -jar tafbm-bench/target/benchmarks.jar).</description>
+    JTS simplification, and of the GeoTools process tafbm:Morph; built into target/benchmarks.jar
+    (java -jar tafbm-bench/target/benchmarks.jar).</description>
 
   <properties>
     <!-- the benchmarks jar is never deployed or installed as a library -->
@@ -19,6 +20,18 @@
     <dependency><groupId>org.locationtech.jts</groupId><artifactId>jts-core</artifactId></dependency>
     <dependency><groupId>org.locationtech.jts.io</groupId><artifactId>jts-io-common</artifactId></dependency>
     <dependency><groupId>org.openjdk.jmh</groupId><artifactId>jmh-core</artifactId></dependency>
+
+    <!-- TransformationBenchmark runs the GeoTools process tafbm:Morph. GeoTools 33.1 comes only through Apache
+         Sedona's Maven Central bundle (see /work/shared/docs/geotools.md); it is provided in tafbm-geotools but
+         must be on the class path here, so compile scope. benchmarks.jar is never shipped to GeoServer. -->
+    <dependency><groupId>org.tafbm</groupId><artifactId>tafbm-geotools</artifactId></dependency>
+    <dependency><groupId>org.datasyslab</groupId><artifactId>geotools-wrapper</artifactId></dependency>
+    <!-- libraries GeoTools 33.1 references that the wrapper leaves out (same versions as tafbm-geotools' tests) -->
+    <dependency><groupId>com.fasterxml.jackson.core</groupId><artifactId>jackson-core</artifactId><version>2.18.2</version><scope>runtime</scope></dependency>
+    <dependency><groupId>org.apache.commons</groupId><artifactId>commons-lang3</artifactId><version>3.17.0</version><scope>runtime</scope></dependency>
+    <dependency><groupId>org.apache.commons</groupId><artifactId>commons-text</artifactId><version>1.13.0</version><scope>runtime</scope></dependency>
+    <dependency><groupId>commons-pool</groupId><artifactId>commons-pool</artifactId><version>1.5.4</version><scope>runtime</scope></dependency>
+    <dependency><groupId>net.sf.geographiclib</groupId><artifactId>GeographicLib-Java</artifactId><version>1.49</version><scope>runtime</scope></dependency>
     <!-- the standard JMH archetype layout: the annotation processor generates the benchmark stubs and
          META-INF/BenchmarkList at compile time; it is not needed at run time -->
     <dependency><groupId>org.openjdk.jmh</groupId><artifactId>jmh-generator-annprocess</artifactId><scope>provided</scope></dependency>
@@ -76,6 +89,8 @@
                     <exclude>META-INF/*.SF</exclude>
                     <exclude>META-INF/*.DSA</exclude>
                     <exclude>META-INF/*.RSA</exclude>
+                    <exclude>module-info.class</exclude>
+                    <exclude>META-INF/versions/*/module-info.class</exclude>
                   </excludes>
                 </filter>
               </filters>

@@ -21,6 +21,7 @@ import org.openjdk.jmh.annotations.Setup;
 import org.openjdk.jmh.annotations.State;
 import org.openjdk.jmh.annotations.Warmup;
 import org.tafbm.bench.internal.NlsPairs;
+import org.tafbm.morph.LinearMorpher;
 import org.tafbm.morph.MorphPlan;
 import org.tafbm.morph.MorphStrategy;
 import org.tafbm.morph.TafbmMorpher;
@@ -160,14 +161,9 @@ public class MorphBenchmark {
         }
     }
 
-    // TODO(issue 5): replace with new org.tafbm.morph.LinearMorpher() once it is merged into main; looked up by
-    // name until then so this module compiles against a core without it
+    /** The linear vertex interpolation baseline. */
     static MorphStrategy baseline() {
-        try {
-            return (MorphStrategy) Class.forName("org.tafbm.morph.LinearMorpher").getConstructor().newInstance();
-        } catch (ReflectiveOperationException e) {
-            throw new IllegalStateException("org.tafbm.morph.LinearMorpher is not on the class path", e);
-        }
+        return new LinearMorpher();
     }
 
     /** The TAFBM plan of one pair. Score: ns per pair. */

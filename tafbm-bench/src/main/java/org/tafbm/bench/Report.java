@@ -210,6 +210,7 @@ public final class Report {
                 + "first-order propagated error. Verdicts are on the score; \"beyond error\" means the whole "
                 + "interval is on the same side of the target.");
         line();
+        howToRun();
         machine(load, command);
         settings();
         data();
@@ -229,6 +230,29 @@ public final class Report {
     }
 
     // ---- sections -------------------------------------------------------------------------------------------
+
+    private void howToRun() {
+        line("## How to run");
+        line();
+        line("```sh");
+        line("mvn -B -pl tafbm-bench -am package -DskipTests   # or mvn package at the root: builds "
+                + "tafbm-bench/target/benchmarks.jar");
+        line("java -jar tafbm-bench/target/benchmarks.jar       # everything, the JMH defaults of each class "
+                + "(long)");
+        line("java -jar tafbm-bench/target/benchmarks.jar 'MorphBenchmark.at$' -p pairs=1000 -prof gc   # one "
+                + "benchmark");
+        line("tafbm-bench/run-quick.sh        # smoke test, small sizes only, under 3 minutes on 2 cores");
+        line("tafbm-bench/run-report.sh       # the full run behind this file (-prof gc, JSON, -prof stack), then "
+                + "this file");
+        line("REPORT_ONLY=1 tafbm-bench/run-report.sh   # rewrite this file from the last run's results");
+        line("```");
+        line();
+        line("Results: `tafbm-bench/results/jmh-result.json` (JMH JSON), `jmh-log.txt` (JMH's log of the same run), "
+                + "`stack-profile.txt` (the `-prof stack` run). Benchmarks: `MorphBenchmark` (plan, at, copyFloor, "
+                + "linearAt, simplify), `ScalingBenchmark` (plan, at), `TransformationBenchmark` (morphWarm, "
+                + "morphCold, plainIteration).");
+        line();
+    }
 
     private void machine(String load, String command) {
         line("## Machine");
@@ -300,7 +324,7 @@ public final class Report {
                 + "plus the first 426 again.");
         line("- g sweep: every evaluation benchmark cycles g through 0.05, 0.10, …, 0.95.");
         sweepFacts(pairs, new TafbmMorpher());
-        baseline().ifPresent(s -> sweepFacts(pairs, s));
+        sweepFacts(pairs, MorphBenchmark.baseline());
         line("- Vertex-count series (`Crenellation`): a square with 1 m × 1 m teeth; generalized to its minimum-area "
                 + "rectangle or to its teeth merged in tens:");
         line();
@@ -371,22 +395,22 @@ public final class Report {
             Optional<Result> floor = find(MORPH + "copyFloor", "pairs", n);
             Optional<Result> lin = find(MORPH + "linearAt", "pairs", n);
             if (at.isPresent() && floor.isPresent()) {
-                target("at / copyFloor ≤ 2 (" + n + " pairs)", Value.of(at.get()).over(Value.of(floor.get())), 2,
-                        "×");
+                target("at / copyFloor ≤ 2 (" + pairsLabel(n) + ")",
+                        Value.of(at.get()).over(Value.of(floor.get())), 2, "×");
             }
             if (at.isPresent() && lin.isPresent()) {
-                target("at ≤ linearAt (" + n + " pairs)", Value.of(at.get()).over(Value.of(lin.get())), 1,
+                target("at ≤ linearAt (" + pairsLabel(n) + ")", Value.of(at.get()).over(Value.of(lin.get())), 1,
                         "× linearAt");
             }
             at.ifPresent(r -> {
                 Value perSecond = new Value(1e9 / r.score(), 1e9 / r.score() * r.relError());
-                targetAtLeast("at ≥ 1,000,000 footprints/s per core (" + n + " pairs)", perSecond, 1e6, "/s");
+                targetAtLeast("at ≥ 1,000,000 footprints/s per core (" + pairsLabel(n) + ")", perSecond, 1e6, "/s");
             });
         }
         for (String n : paramValues(MORPH + "plan", "pairs")) {
             find(MORPH + "plan", "pairs", n).ifPresent(r -> {
                 Value perSecond = new Value(1e9 / r.score(), 1e9 / r.score() * r.relError());
-                targetAtLeast("plan ≥ 50,000 pairs/s per core (" + n + " pairs)", perSecond, 5e4, "/s");
+                targetAtLeast("plan ≥ 50,000 pairs/s per core (" + pairsLabel(n) + ")", perSecond, 5e4, "/s");
             });
         }
         Set<String> planSizes = paramValues(MORPH + "plan", "pairs");
@@ -395,7 +419,8 @@ public final class Report {
             String last = planSizes.stream().reduce((x, y) -> y).get();
             Value ratio = Value.of(find(MORPH + "plan", "pairs", last).get())
                     .over(Value.of(find(MORPH + "plan", "pairs", first).get()));
-            target("plan cost per pair flat from " + first + " to " + last + " pairs (ratio ≤ 1.2)", ratio, 1.2,
+            target("plan cost per pair flat from " + pairsLabel(first) + " to " + pairsLabel(last)
+                    + " (cost ratio ≤ 1.2)", ratio, 1.2,
                     "×");
         }
         Optional<Result> warm = find(TRANSFORM + "morphWarm");
@@ -411,7 +436,9 @@ public final class Report {
 
     private void target(String what, Value v, double limit, String unit) {
         String verdict;
-        if (v.v() <= limit) {
+        if (!Double.isFinite(v.err())) {
+            verdict = (v.v() <= limit ? "**met**" : "**missed**") + " (no error estimate)";
+        } else if (v.v() <= limit) {
             verdict = Double.isFinite(v.err()) && v.v() + v.err() <= limit ? "**met** (beyond error)"
                     : "**met** on the score (within error)";
         } else {
@@ -423,7 +450,9 @@ public final class Report {
 
     private void targetAtLeast(String what, Value v, double limit, String unit) {
         String verdict;
-        if (v.v() >= limit) {
+        if (!Double.isFinite(v.err())) {
+            verdict = (v.v() >= limit ? "**met**" : "**missed**") + " (no error estimate)";
+        } else if (v.v() >= limit) {
             verdict = Double.isFinite(v.err()) && v.v() - v.err() >= limit ? "**met** (beyond error)"
                     : "**met** on the score (within error)";
         } else {
@@ -544,13 +573,39 @@ public final class Report {
             line();
             return;
         }
-        line("Per feature of the collection.");
+        line("Per feature of a " + big(TransformationBenchmark.FEATURES) + "-feature MemoryDataStore layer (one "
+                + "`execute` per map request, then one pass reading every default geometry).");
         line();
-        line("| benchmark | params | ns per feature | median | features/s | B allocated per feature |");
-        line("|---|---|---:|---:|---:|---:|");
-        for (Result r : t) {
-            line("| `" + r.name().substring(TRANSFORM.length()) + "` | " + r.params() + " | " + fmt(r.score()) + " ± "
-                    + fmt(r.error()) + " | " + fmt(r.median()) + " | " + big(1e9 / r.score()) + " | " + alloc(r)
+        line("| benchmark | ns per feature | median | features/s | B allocated per feature |");
+        line("|---|---:|---:|---:|---:|");
+        for (String b : List.of("plainIteration", "morphWarm", "morphCold")) {
+            find(TRANSFORM + b).ifPresent(r -> line("| `" + b + "` | " + fmt(r.score()) + " ± " + fmt(r.error())
+                    + " | " + fmt(r.median()) + " | " + big(1e9 / r.score()) + " | " + alloc(r) + " |"));
+        }
+        line();
+        Optional<Result> plain = find(TRANSFORM + "plainIteration");
+        Optional<Result> warm = find(TRANSFORM + "morphWarm");
+        Optional<Result> cold = find(TRANSFORM + "morphCold");
+        Optional<Result> at = find(MORPH + "at", "pairs", "1000");
+        Optional<Result> plan = find(MORPH + "plan", "pairs", "1000");
+        line("| ratio | value |");
+        line("|---|---:|");
+        if (warm.isPresent() && plain.isPresent()) {
+            line("| morphWarm / plainIteration | " + fmtV(Value.of(warm.get()).over(Value.of(plain.get()))) + " |");
+        }
+        if (cold.isPresent() && warm.isPresent()) {
+            line("| morphCold / morphWarm | " + fmtV(Value.of(cold.get()).over(Value.of(warm.get()))) + " |");
+        }
+        if (warm.isPresent() && plain.isPresent() && at.isPresent()) {
+            Value extra = new Value(warm.get().score() - plain.get().score(),
+                    Math.hypot(warm.get().error(), plain.get().error()));
+            line("| (morphWarm − plainIteration) / MorphBenchmark.at (1,000 pairs): the process's cost per feature "
+                    + "over a bare evaluation | " + fmtV(extra.over(Value.of(at.get()))) + " |");
+        }
+        if (cold.isPresent() && plan.isPresent() && at.isPresent()) {
+            Value bare = new Value(plan.get().score() + at.get().score(),
+                    Math.hypot(plan.get().error(), at.get().error()));
+            line("| morphCold / (MorphBenchmark.plan + at, 1,000 pairs) | " + fmtV(Value.of(cold.get()).over(bare))
                     + " |");
         }
         line();
@@ -618,12 +673,8 @@ public final class Report {
 
     // ---- helpers --------------------------------------------------------------------------------------------
 
-    private static Optional<MorphStrategy> baseline() {
-        try {
-            return Optional.of(MorphBenchmark.baseline());
-        } catch (IllegalStateException e) {
-            return Optional.empty();
-        }
+    private static String pairsLabel(String n) {
+        return big(Double.parseDouble(n)) + " pairs";
     }
 
     private static String alloc(Result r) {

@@ -1,0 +1,203 @@
+package org.tafbm.bench;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.util.Locale;
+import java.util.concurrent.TimeUnit;
+import org.geotools.api.feature.simple.SimpleFeatureType;
+import org.geotools.api.referencing.FactoryException;
+import org.geotools.data.memory.MemoryDataStore;
+import org.geotools.data.simple.SimpleFeatureCollection;
+import org.geotools.data.simple.SimpleFeatureIterator;
+import org.geotools.feature.simple.SimpleFeatureBuilder;
+import org.geotools.feature.simple.SimpleFeatureTypeBuilder;
+import org.geotools.referencing.CRS;
+import org.locationtech.jts.geom.Geometry;
+import org.locationtech.jts.geom.Polygon;
+import org.openjdk.jmh.annotations.Benchmark;
+import org.openjdk.jmh.annotations.BenchmarkMode;
+import org.openjdk.jmh.annotations.Fork;
+import org.openjdk.jmh.annotations.Level;
+import org.openjdk.jmh.annotations.Measurement;
+import org.openjdk.jmh.annotations.Mode;
+import org.openjdk.jmh.annotations.OperationsPerInvocation;
+import org.openjdk.jmh.annotations.OutputTimeUnit;
+import org.openjdk.jmh.annotations.Scope;
+import org.openjdk.jmh.annotations.Setup;
+import org.openjdk.jmh.annotations.State;
+import org.openjdk.jmh.annotations.Warmup;
+import org.tafbm.bench.internal.NlsPairs;
+import org.tafbm.geotools.MorphProcess;
+
+/**
+ * The GeoTools process {@code tafbm:Morph} ({@link MorphProcess#execute}) over a layer of {@value #FEATURES}
+ * NLS pairs (the first {@value #FEATURES} of {@link NlsPairs#tiled}), as the renderer uses it: one
+ * {@code execute} per map request at the request's scale denominator, then one pass over the returned collection
+ * reading every feature's default geometry. Scores are per feature.
+ *
+ * <ul>
+ *   <li>{@link #plainIteration}: the same pass over the input collection itself, no process: what drawing the
+ *       layer unmorphed costs before any rendering.</li>
+ *   <li>{@link #morphWarm}: the process with every plan already in its (shared, bounded) plan cache, as on a
+ *       map that is panned and zoomed over the same buildings.</li>
+ *   <li>{@link #morphCold}: the process where no plan is in the cache: the benchmark cycles through
+ *       {@value #COLD_SETS} layers of different buildings ({@value #COLD_SETS} × {@value #FEATURES} pairs, more than
+ *       the {@value MorphProcess#DEFAULT_CACHE_SIZE}-plan cache holds, and the cache drops the least recently
+ *       used plan), so every feature of a pass was evicted long before it comes round again. Each feature costs a
+ *       plan, a cache insertion and an evaluation: the first view of an area.</li>
+ * </ul>
+ *
+ * <p>The layer is a GeoTools {@link MemoryDataStore} feature collection in EPSG:3067 with the detailed footprint
+ * {@code geom} as default geometry, the generalized one {@code geom_50k} and an id attribute, the way a database
+ * view joining the two tables presents them. The scale denominator cycles per request through the g sweep of
+ * {@link MorphBenchmark} between T_a = 10,000 and T_b = 50,000 (linear mapping).
+ *
+ * <p>The process is called directly, not through the GeoTools process registry or an SLD: those add a fixed cost
+ * per request (reflection, parameter conversion), not per feature.
+ */
+@BenchmarkMode(Mode.AverageTime)
+@OutputTimeUnit(TimeUnit.NANOSECONDS)
+@Warmup(iterations = 3, time = 2)
+@Measurement(iterations = 5, time = 2)
+@Fork(value = 1, jvmArgsAppend = {"-Xms2g", "-Xmx2g"})
+public class TransformationBenchmark {
+    /** Features per layer (per map request). */
+    public static final int FEATURES = 1000;
+    /** Layers of distinct buildings that {@link #morphCold} cycles through. */
+    public static final int COLD_SETS = 30;
+    static final double DETAILED_SCALE = 10_000;
+    static final double GENERALIZED_SCALE = 50_000;
+    static final String TYPE = "buildings";
+    static final String A = "geom";
+    static final String B = "geom_50k";
+
+    /** The scale denominators of the g sweep, as the SLD's env function would pass them (text). */
+    static final String[] SCALES = scales();
+
+    private static String[] scales() {
+        String[] s = new String[MorphBenchmark.SWEEP.length];
+        for (int i = 0; i < s.length; i++) {
+            // linear mapping (eq. 14): g = (T_b - T) / (T_b - T_a)
+            double t = GENERALIZED_SCALE - MorphBenchmark.SWEEP[i] * (GENERALIZED_SCALE - DETAILED_SCALE);
+            s[i] = String.format(Locale.ROOT, "%.1f", t);
+        }
+        return s;
+    }
+
+    /** Layers and a cursor over them and over the scales. */
+    abstract static class Layers {
+        final MorphProcess process = new MorphProcess(); // GeoServer keeps one instance for all requests
+        SimpleFeatureCollection[] layers;
+        private int layer;
+        private int scale;
+
+        final void build(int sets) {
+            NlsPairs.Pair[] pairs = NlsPairs.tiled(sets * FEATURES);
+            SimpleFeatureType type = type();
+            layers = new SimpleFeatureCollection[sets];
+            for (int s = 0; s < sets; s++) {
+                MemoryDataStore store = new MemoryDataStore(type);
+                SimpleFeatureBuilder fb = new SimpleFeatureBuilder(type);
+                for (int i = s * FEATURES; i < (s + 1) * FEATURES; i++) {
+                    fb.set(A, pairs[i].detailed());
+                    fb.set(B, pairs[i].generalized());
+                    fb.set("nls_id", pairs[i].id());
+                    store.addFeature(fb.buildFeature(TYPE + "." + i));
+                }
+                try {
+                    layers[s] = store.getFeatureSource(TYPE).getFeatures();
+                } catch (IOException e) {
+                    throw new UncheckedIOException(e);
+                }
+            }
+        }
+
+        final SimpleFeatureCollection nextLayer() {
+            int l = layer;
+            layer = l + 1 == layers.length ? 0 : l + 1;
+            return layers[l];
+        }
+
+        final String nextScale() {
+            int s = scale;
+            scale = s + 1 == SCALES.length ? 0 : s + 1;
+            return SCALES[s];
+        }
+
+        final SimpleFeatureCollection morph(SimpleFeatureCollection data, String scaleDenominator) {
+            return process.execute(data, B, null, scaleDenominator, DETAILED_SCALE, GENERALIZED_SCALE, "linear",
+                    null, null);
+        }
+    }
+
+    /** One layer, its plans in the cache: input of {@link #plainIteration} and {@link #morphWarm}. */
+    @State(Scope.Thread)
+    public static class Layer extends Layers {
+        @Setup(Level.Trial)
+        public void setUp() {
+            build(1);
+            // fill the cache: one request plans every feature
+            long points = drain(morph(layers[0], SCALES[0]));
+            if (points == 0) {
+                throw new IllegalStateException("the warm-up request returned no geometry");
+            }
+        }
+    }
+
+    /** {@value #COLD_SETS} layers of distinct buildings, none planned yet: input of {@link #morphCold}. */
+    @State(Scope.Thread)
+    public static class ColdLayers extends Layers {
+        @Setup(Level.Trial)
+        public void setUp() {
+            build(COLD_SETS);
+        }
+    }
+
+    /** One pass over the input layer, reading each default geometry. Score: ns per feature. */
+    @Benchmark
+    @OperationsPerInvocation(FEATURES)
+    public long plainIteration(Layer s) {
+        return drain(s.nextLayer());
+    }
+
+    /** tafbm:Morph at the next scale, all plans cached, and one pass over its output. Score: ns per feature. */
+    @Benchmark
+    @OperationsPerInvocation(FEATURES)
+    public long morphWarm(Layer s) {
+        return drain(s.morph(s.nextLayer(), s.nextScale()));
+    }
+
+    /** tafbm:Morph at the next scale over a layer none of whose plans is cached. Score: ns per feature. */
+    @Benchmark
+    @OperationsPerInvocation(FEATURES)
+    public long morphCold(ColdLayers s) {
+        return drain(s.morph(s.nextLayer(), s.nextScale()));
+    }
+
+    /** Reads every feature's default geometry; the total vertex count is the result, so nothing is dead code. */
+    static long drain(SimpleFeatureCollection c) {
+        long points = 0;
+        try (SimpleFeatureIterator it = c.features()) {
+            while (it.hasNext()) {
+                Geometry g = (Geometry) it.next().getDefaultGeometry();
+                points += g == null ? 0 : g.getNumPoints();
+            }
+        }
+        return points;
+    }
+
+    private static SimpleFeatureType type() {
+        SimpleFeatureTypeBuilder tb = new SimpleFeatureTypeBuilder();
+        tb.setName(TYPE);
+        try {
+            tb.setCRS(CRS.decode("EPSG:3067"));
+        } catch (FactoryException e) {
+            throw new IllegalStateException("EPSG:3067 is not available: " + e.getMessage(), e);
+        }
+        tb.add(A, Polygon.class);
+        tb.add(B, Polygon.class);
+        tb.add("nls_id", String.class);
+        tb.setDefaultGeometry(A);
+        return tb.buildFeatureType();
+    }
+}
