@@ -1,0 +1,114 @@
+package org.tafbm.cli;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.concurrent.Callable;
+import org.locationtech.jts.geom.Geometry;
+import org.locationtech.jts.geom.GeometryFactory;
+import org.locationtech.jts.geom.Polygon;
+import org.locationtech.jts.io.WKTReader;
+import org.tafbm.cli.format.Csv;
+import org.tafbm.cli.format.Values;
+import org.tafbm.internal.InputChecks;
+import org.tafbm.io.PairsCsv;
+import org.tafbm.morph.MorphInputException;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+
+/** {@code tafbm tfd}: the turning function distance of each pair. */
+@Command(name = "tfd", sortOptions = false,
+        headerHeading = "%n", header = "Turning function distance between the two footprints of each pair.",
+        synopsisHeading = "%nUsage:%n  ", descriptionHeading = "%n",
+        description = {
+            "Writes id,tfd,status: tfd is the raw turning function distance of Arkin et al. (1991) between a and"
+                + " b, in radians (the L2 distance of the turning functions on perimeters scaled to 1, minimised"
+                + " over rotation and start point). status is 'ok' or 'error:<reason>' with tfd empty; one row per"
+                + " input pair, in input order."},
+        optionListHeading = "%nOptions:%n",
+        footerHeading = "%nExample:%n", footer = "  tafbm tfd --pairs pairs.csv --out tfd.csv")
+final class TfdCommand implements Callable<Integer> {
+    @Spec
+    CommandSpec spec;
+
+    @Option(names = {"-h", "--help"}, usageHelp = true, order = 99, description = "Show this help and exit.")
+    boolean help;
+
+    @Option(names = "--pairs", order = 1, paramLabel = "FILE", required = true,
+            description = "Pairs CSV (columns id, wkt_detailed, wkt_generalized).")
+    Path pairs;
+
+    @Option(names = {"-o", "--out"}, order = 2, paramLabel = "FILE", required = true, description = "Output CSV (replaced).")
+    Path out;
+
+    @Override
+    public Integer call() throws Exception {
+        PrintWriter stdout = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        if (!out.getFileName().toString().toLowerCase(java.util.Locale.ROOT).endsWith(".csv")) {
+            throw new CliException(out + ": tfd writes CSV (the name must end in .csv)", 2);
+        }
+        List<PairsCsv.Row> rows = MorphCommand.readPairs(pairs);
+        if (!Metrics.available()) {
+            throw Metrics.notAvailable("the turning function distance (org.tafbm.metrics.TurningFunctionDistance)");
+        }
+        WKTReader wkt = new WKTReader(new GeometryFactory());
+        int ok = 0;
+        int bad = 0;
+        try (var w = java.nio.file.Files.newBufferedWriter(out, java.nio.charset.StandardCharsets.UTF_8);
+                Progress progress = Progress.start(err, "tfd", rows.size())) {
+            Csv.writeRecord(w, List.of("id", "tfd", "status"));
+            for (PairsCsv.Row row : rows) {
+                String tfd = "";
+                String status;
+                Checked ca = check(wkt, row.wktDetailed(), "detailed");
+                Checked cb = ca.status() == null ? check(wkt, row.wktGeneralized(), "generalized") : null;
+                status = ca.status() != null ? ca.status() : cb.status();
+                Polygon a = ca.polygon();
+                Polygon b = cb == null ? null : cb.polygon();
+                if (status == null) {
+                    try {
+                        tfd = Values.number(Metrics.turningFunctionDistance(a, b));
+                        status = "ok";
+                    } catch (RuntimeException e) {
+                        status = "error:internal";
+                        err.println("tafbm tfd: pair id=" + row.id() + " (" + pairs + " line " + row.line()
+                                + "): internal error: " + e.getClass().getSimpleName() + ": " + e.getMessage());
+                    }
+                }
+                if (status.equals("ok")) {
+                    ok++;
+                } else {
+                    bad++;
+                }
+                Csv.writeRecord(w, List.of(row.id(), tfd, status));
+                progress.step();
+            }
+        } catch (java.io.IOException e) {
+            throw new CliException(out + ": cannot be written: " + e.getMessage());
+        }
+        stdout.println("tafbm tfd: wrote " + rows.size() + " rows to " + out + ": ok " + ok + ", error " + bad);
+        stdout.flush();
+        return 0;
+    }
+
+    /** A checked input polygon, or the error status why not. */
+    private record Checked(Polygon polygon, String status) {
+    }
+
+    private static Checked check(WKTReader wkt, String text, String role) {
+        Geometry g;
+        try {
+            g = wkt.read(text);
+        } catch (org.locationtech.jts.io.ParseException | RuntimeException e) {
+            return new Checked(null, "error:unparsable-" + role);
+        }
+        try {
+            return new Checked(InputChecks.polygon(g, role), null);
+        } catch (MorphInputException e) {
+            return new Checked(null, "error:" + e.reason());
+        }
+    }
+}

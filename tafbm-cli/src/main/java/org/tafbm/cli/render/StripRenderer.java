@@ -1,0 +1,84 @@
+package org.tafbm.cli.render;
+
+import java.awt.BasicStroke;
+import java.awt.Color;
+import java.awt.Graphics2D;
+import java.awt.image.BufferedImage;
+import java.util.List;
+import org.locationtech.jts.geom.Envelope;
+import org.locationtech.jts.geom.Polygon;
+
+/**
+ * A PNG strip of a set of buildings at a sequence of scales, side by side, like Figure 9 of Li, Li &amp; Xie
+ * (2017): every panel shows the same ground at the same resolution, so the change of shape is what changes; each
+ * panel says its scale 1:T and g, and has a scale bar.
+ */
+public final class StripRenderer {
+    private static final int GAP = 6;
+    private static final int MARGIN = 14;
+
+    private StripRenderer() {
+    }
+
+    /** One panel: the scale it stands for (NaN when given as g only) and g. */
+    public record Panel(double scale, double g) {
+    }
+
+    /**
+     * Draws the strip.
+     *
+     * @param panelSize width and height of each panel in pixels
+     * @param unit the map unit for the scale bar (e.g. {@code m})
+     * @throws IllegalArgumentException for no buildings, no panels or a panel size below 64
+     */
+    public static BufferedImage render(List<Building> buildings, List<Panel> panels, int panelSize, String unit) {
+        if (buildings.isEmpty() || panels.isEmpty()) {
+            throw new IllegalArgumentException("a strip needs at least one building and one panel");
+        }
+        if (panelSize < 64) {
+            throw new IllegalArgumentException("panel size must be at least 64 pixels, not " + panelSize);
+        }
+        Envelope world = new Envelope();
+        for (Building b : buildings) {
+            world.expandToInclude(b.extent());
+        }
+        int labelHeight = 24;
+        MapView view = MapView.fit(world, panelSize, panelSize - labelHeight, MARGIN);
+        int width = panels.size() * panelSize + (panels.size() + 1) * GAP;
+        int height = panelSize + 2 * GAP;
+        BufferedImage img = new BufferedImage(width, height, BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = img.createGraphics();
+        try {
+            MapView.hints(g);
+            g.setColor(new Color(0xe6, 0xe6, 0xe6));
+            g.fillRect(0, 0, width, height);
+            for (int i = 0; i < panels.size(); i++) {
+                Panel p = panels.get(i);
+                int x0 = GAP + i * (panelSize + GAP);
+                Graphics2D pg = (Graphics2D) g.create(x0, GAP, panelSize, panelSize);
+                try {
+                    pg.setColor(Color.WHITE);
+                    pg.fillRect(0, 0, panelSize, panelSize);
+                    pg.translate(0, labelHeight);
+                    for (Building b : buildings) {
+                        Polygon shape = b.at(p.g()).geometry();
+                        view.paint(pg, shape);
+                    }
+                    pg.translate(0, -labelHeight);
+                    String label = Double.isNaN(p.scale()) ? MapView.Labels.g(p.g())
+                            : MapView.Labels.scale(p.scale()) + "   " + MapView.Labels.g(p.g());
+                    MapView.paintLabel(pg, label, 6, 4, 12, true);
+                    view.paintScaleBar(pg, 10, panelSize - 12, panelSize / 3, unit);
+                    pg.setColor(new Color(0xb0, 0xb0, 0xb0));
+                    pg.setStroke(new BasicStroke(1f));
+                    pg.drawRect(0, 0, panelSize - 1, panelSize - 1);
+                } finally {
+                    pg.dispose();
+                }
+            }
+        } finally {
+            g.dispose();
+        }
+        return img;
+    }
+}
