@@ -17,7 +17,8 @@ import org.tafbm.morph.TafbmOptions;
  * static block.
  */
 final class Methods {
-    private static final Map<String, Function<TafbmOptions, MorphStrategy>> REGISTRY = new LinkedHashMap<>();
+    private static final Map<String, Function<TafbmOptions, MorphStrategy>> REGISTRY =
+            Collections.synchronizedMap(new LinkedHashMap<>());
 
     static {
         REGISTRY.put("tafbm", TafbmMorpher::new);
@@ -26,8 +27,21 @@ final class Methods {
     private Methods() {
     }
 
+    /**
+     * Adds a method under a new name (for tests that need a strategy which misbehaves, and for embedding).
+     *
+     * @throws IllegalArgumentException if the name is taken
+     */
+    static synchronized void register(String name, Function<TafbmOptions, MorphStrategy> factory) {
+        String key = name.toLowerCase(Locale.ROOT);
+        if (REGISTRY.containsKey(key)) {
+            throw new IllegalArgumentException("method '" + name + "' is already registered");
+        }
+        REGISTRY.put(key, factory);
+    }
+
     /** The names, in the order they were registered. */
-    static List<String> names() {
+    static synchronized List<String> names() {
         return Collections.unmodifiableList(new ArrayList<>(REGISTRY.keySet()));
     }
 
