@@ -28,7 +28,9 @@ import picocli.CommandLine.Spec;
             "  index.html  a self-contained page (no network) with a scale slider; open it in a browser."
                 + " index.html?g=0.3 or ?scale=30000 opens it at that position.",
             "  strip.png   the buildings at 1:10,000, 1:14,000, ..., 1:50,000, like the paper's Figure 9.",
-            "  zoom.gif    an animated zoom from 1:10,000 to 1:50,000 and back."},
+            "  zoom.gif    an animated zoom from 1:10,000 to 1:50,000 and back.",
+            "--scale or --g choose the strip's panels; --detailed-scale, --generalized-scale and --mapping the"
+                + " scales of the slider and the zoom."},
         optionListHeading = "%nOptions:%n",
         footerHeading = "%nExamples:%n",
         footer = {"  tafbm demo", "  tafbm demo --out /tmp/demo --count 30 --method linear"})

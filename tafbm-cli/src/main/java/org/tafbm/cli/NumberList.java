@@ -120,7 +120,7 @@ final class NumberList {
             }
             for (double g : list.values) {
                 if (!(g >= 0 && g <= 1)) {
-                    throw new TypeConversionException("g must be in [0, 1]; '" + value + "' has "
+                    throw new TypeConversionException("g must be in [0, 1], but '" + value + "' gives "
                             + org.tafbm.cli.format.Values.number(g));
                 }
             }
@@ -140,7 +140,7 @@ final class NumberList {
             }
             for (double t : list.values) {
                 if (!(t > 0) || Double.isInfinite(t)) {
-                    throw new TypeConversionException("a scale denominator must be positive; '" + value + "' has "
+                    throw new TypeConversionException("a scale denominator must be positive, but '" + value + "' gives "
                             + org.tafbm.cli.format.Values.number(t));
                 }
             }

@@ -25,7 +25,7 @@ final class PairMorph {
      * @throws org.tafbm.morph.MorphInputException as the strategy throws it
      */
     static PairMorph plan(MorphStrategy strategy, Geometry a, Geometry b, boolean geographic) {
-        if (!geographic) {
+        if (!geographic || a == null || a.isEmpty() || b == null) {
             return new PairMorph(strategy.plan(a, b), null);
         }
         LocalFrame frame;

@@ -30,7 +30,9 @@ import picocli.CommandLine.Spec;
                 + " --scale (or --g) value, each labelled 1:T and g, with a scale bar. The GIF zooms from"
                 + " 1:T_a out to 1:T_b and back: the ground resolution grows with T while the shapes morph with"
                 + " g(T). Which buildings: --ids, or the --count nearest to --near, or else the most compact"
-                + " neighbourhood of --count buildings. Without --pairs: the bundled NLS Helsinki pairs."},
+                + " neighbourhood of --count buildings. Without --pairs: the bundled NLS Helsinki pairs (CC BY 4.0,"
+                + " National Land Survey of Finland). Without --scale or --g the strip has the paper's 1:10,000,"
+                + " 1:14,000, ..., 1:50,000."},
         optionListHeading = "%nOptions:%n",
         footerHeading = "%nExamples:%n",
         footer = {"  tafbm render --strip strip.png --gif zoom.gif",
