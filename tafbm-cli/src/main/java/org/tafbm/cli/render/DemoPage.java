@@ -185,10 +185,12 @@ public final class DemoPage {
               #map { position: absolute; left: @LEFT@px; top: @TOP@px; width: @W@px; height: @H@px; background: #fff; }
               #foot { position: absolute; left: 0; top: calc(@TOP@px + @H@px); width: @W@px; padding: 4px 12px;
                 box-sizing: border-box; font-size: 11px; color: #666; }
-              .shape { fill: #9a8c7a; stroke: #3d332a; stroke-width: 1; fill-rule: evenodd; }
+              .shape { fill: #9a8c7a; stroke: #3d332a; stroke-width: 1; fill-rule: evenodd; vector-effect: non-scaling-stroke; }
               .shape.fallback { fill: #c9a23a; }
-              .ghost-a { fill: none; stroke: #1f5fbf; stroke-width: 1; stroke-dasharray: 3 2; fill-rule: evenodd; }
-              .ghost-b { fill: none; stroke: #c0392b; stroke-width: 1; stroke-dasharray: 3 2; fill-rule: evenodd; }
+              .ghost-a { fill: none; stroke: #1f5fbf; stroke-width: 1; stroke-dasharray: 3 2; fill-rule: evenodd;
+                vector-effect: non-scaling-stroke; }
+              .ghost-b { fill: none; stroke: #c0392b; stroke-width: 1; stroke-dasharray: 3 2; fill-rule: evenodd;
+                vector-effect: non-scaling-stroke; }
               label { margin-left: 10px; font-size: 13px; }
             </style>
             </head>
@@ -206,7 +208,7 @@ public final class DemoPage {
               <span id="info"></span>
             </div>
             <svg id="map" xmlns="http://www.w3.org/2000/svg" viewBox="0 0 @W@ @H@" width="@W@" height="@H@">
-              <g id="world"><g id="ghostlayer" style="display:none"></g><g id="shapes"></g></g>
+              <g id="world"><g id="shapes"></g><g id="ghostlayer" style="display:none"></g></g>
               <g id="bar" transform="translate(14 @H@)"></g>
             </svg>
             <div id="foot">@COUNT@ buildings, morphed with TAFBM (Li, Li &amp; Xie 2017). @ATTRIBUTION@</div>
@@ -313,6 +315,7 @@ public final class DemoPage {
                 if (parts[0] === "g") { start = Math.round((1 - Math.min(1, Math.max(0, v))) * (D.steps - 1)); }
                 if (parts[0] === "scale") { start = Math.round((1 - gOfScale(v)) * (D.steps - 1)); }
                 if (parts[0] === "zoom") { zoom.checked = v > 0; }
+                if (parts[0] === "outlines") { ghosts.checked = v > 0; }
               });
               slider.value = start;
               slider.dispatchEvent(new Event("input"));
