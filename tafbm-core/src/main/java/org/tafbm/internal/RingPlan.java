@@ -18,12 +18,13 @@ import org.tafbm.morph.SideInterpolation;
  * <ul>
  *   <li><b>Rotation.</b> A side's direction turns from its a direction (g = 1) to its target (g = 0) by
  *       normalized linear interpolation of the two unit vectors: homogeneous sides turn to their b side's
- *       direction (by at most δ); heterogeneous sides turn by their subset's mean rotation (the length-weighted
- *       rotation of its homogeneous sides, else the ring's), so sides that turn alike keep their angles exactly
+ *       direction (by at most δ beyond the rings' dominant rotation); heterogeneous sides turn by their subset's mean rotation (the length-weighted
+ *       rotation of its homogeneous sides, else the ring's, else the rings' dominant rotation of
+ *       {@link org.tafbm.matching.SideMatcher#dominantRotation}), so sides that turn alike keep their angles exactly
  *       and a right angle stays right.</li>
  *   <li><b>Subsets with no homogeneous side</b> (a staircase that b replaces by a diagonal, a cut-off corner)
  *       and empty subsets: all their sides are heterogeneous, and b's side is inserted in the middle of the
- *       subset with length (1 − g)·t_b and b's direction, so it grows from nothing as the others vanish
+ *       subset with length (1 − g)·t_b, turning to b's direction with the ring's rotation, so it grows from nothing as the others vanish
  *       (eq. 12 would divide by zero).</li>
  *   <li><b>Closure.</b> With fixed directions the lengths of eq. 13 do not close the ring in general. The
  *       lengths are corrected by the least change that closes it, weighted by length:
@@ -104,8 +105,9 @@ public final class RingPlan {
      * @param anchor a point of a that should stay put (P3), or null
      * @param rule the start point rule without anchor
      * @param centre a's centroid (for {@link Pin#CENTRE})
+     * @param shift the translation that was added to b's vertices for matching (removed here again), or null
      */
-    public static RingPlan of(SideMatching m, Coordinate anchor, Pin rule, Coordinate centre) {
+    public static RingPlan of(SideMatching m, Coordinate anchor, Pin rule, Coordinate centre, Coordinate shift) {
         int na = m.sizeA();
         int nb = m.sizeB();
         double[] len = new double[na];
@@ -142,7 +144,7 @@ public final class RingPlan {
                 weightAll += len[i];
             }
         }
-        rhoAll = weightAll > 0 ? rhoAll / weightAll : 0;
+        rhoAll = weightAll > 0 ? rhoAll / weightAll : m.rotation();
         Builder k = new Builder();
         int[] planIndexOfA = new int[na];
         for (int j = 0; j < nb; j++) {
@@ -156,6 +158,9 @@ public final class RingPlan {
             }
             double bxj = Math.cos(beta[j]);
             double byj = Math.sin(beta[j]);
+            // an inserted b side turns with the sides around it: it starts from b's direction turned back
+            double ix = Math.cos(beta[j] - rhoAll);
+            double iy = Math.sin(beta[j] - rhoAll);
             if (same > 0) {
                 double r = rho[j] / weight[j];
                 double[] sub = java.util.Arrays.copyOfRange(len, s, e);
@@ -187,7 +192,7 @@ public final class RingPlan {
                 boolean placed = false;
                 for (int i = s; i < e; i++) {
                     if (!placed && run >= half) {
-                        k.add(bxj, byj, bxj, byj, blen[j], -blen[j]);
+                        k.add(ix, iy, bxj, byj, blen[j], -blen[j]);
                         k.inserted++;
                         placed = true;
                     }
@@ -197,7 +202,7 @@ public final class RingPlan {
                     run += len[i];
                 }
                 if (!placed) {
-                    k.add(bxj, byj, bxj, byj, blen[j], -blen[j]);
+                    k.add(ix, iy, bxj, byj, blen[j], -blen[j]);
                     k.inserted++;
                 }
             }
@@ -207,8 +212,8 @@ public final class RingPlan {
         double[] qx = new double[n];
         double[] qy = new double[n];
         Coordinate b0 = m.vertexB(0);
-        double x = b0.x;
-        double y = b0.y;
+        double x = b0.x - (shift == null ? 0 : shift.x);
+        double y = b0.y - (shift == null ? 0 : shift.y);
         for (int i = 0; i < n; i++) {
             qx[i] = x;
             qy[i] = y;
