@@ -9,6 +9,7 @@ import java.util.List;
 import java.util.concurrent.Callable;
 import org.tafbm.cli.render.Building;
 import org.tafbm.cli.render.DemoPage;
+import org.tafbm.metrics.MorphEvaluation;
 import org.tafbm.morph.MorphStrategy;
 import org.tafbm.scale.ScaleMapping;
 import picocli.CommandLine.Command;
@@ -95,6 +96,10 @@ final class DemoCommand implements Callable<Integer> {
         RenderCommand.writeStrip(chosen, stripSteps, 260, "m", out.resolve("strip.png"));
         RenderCommand.writeGif(chosen, mapping, 41, 480, 8, "m", out.resolve("zoom.gif"));
         stdout.println("tafbm demo: " + chosen.size() + " buildings from " + source + " (" + strategy.name() + ")");
+        MorphEvaluation.Result eval = Metrics.evaluate(chosen, strategy, MorphEvaluation.PAPER_GS, mapping);
+        stdout.println("Table 2 on these " + chosen.size() + " buildings:");
+        stdout.print(eval.toTable());
+        EvalCommand.reportFailures(err, "demo", eval);
         stdout.println("tafbm demo: wrote " + html + " (open it in a browser), " + out.resolve("strip.png") + ", "
                 + out.resolve("zoom.gif"));
         stdout.flush();

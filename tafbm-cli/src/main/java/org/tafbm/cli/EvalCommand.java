@@ -1,9 +1,21 @@
 package org.tafbm.cli;
 
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.UncheckedIOException;
+import java.io.Writer;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
+import java.util.Map;
+import java.util.TreeMap;
 import java.util.concurrent.Callable;
 import org.tafbm.io.PairsCsv;
+import org.tafbm.metrics.MorphEvaluation;
+import org.tafbm.morph.MorphStrategy;
+import org.tafbm.scale.ScaleMapping;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
@@ -15,10 +27,15 @@ import picocli.CommandLine.Spec;
         headerHeading = "%n", header = "Shape similarity of the morph to a and to b at each g (the paper's Table 2).",
         synopsisHeading = "%nUsage:%n  ", descriptionHeading = "%n",
         description = {
-            "For each g, the mean similarity of the morph Mid to a (a_degree = 1 - TFD(a, Mid)) and to b"
-                + " (b_degree = 1 - TFD(b, Mid)) over the pairs, as in Table 2 of Li, Li & Xie (2017), with the"
-                + " scale 1:T_mid that g stands for under eq. 14. Without --pairs it uses the bundled NLS Helsinki"
-                + " 1:50k pairs (CC BY 4.0, National Land Survey of Finland)."},
+            "For each g (default 0.1, 0.2, ..., 0.9 as in the paper), over the pairs: the mean similarity of"
+                + " the morph Mid to a and to b (a_degree, b_degree = 1 - min(1, TFD/pi), eq. 15-16), as in"
+                + " Table 2 of Li, Li & Xie (2017), with the scale 1:T_Mid that g stands for (--mapping,"
+                + " --detailed-scale, --generalized-scale); then the checks the paper states only in words: the"
+                + " share of valid results, of rectilinear pairs kept rectilinear, of side directions kept, the"
+                + " largest jump between g and g + 0.01, and the fallbacks. Pairs that cannot be morphed are left"
+                + " out and counted on stderr.",
+            "Without --pairs it uses the bundled NLS Helsinki 1:50k pairs (CC BY 4.0, National Land Survey of"
+                + " Finland)."},
         optionListHeading = "%nOptions:%n",
         footerHeading = "%nExamples:%n",
         footer = {"  tafbm eval",
@@ -47,13 +64,55 @@ final class EvalCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        ScaleOptions.Step[] steps = scales.steps("14000:4000:46000");
-        method.strategy(spec.commandLine().getErr(), "eval");
+        PrintWriter out = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        List<Double> gs = new ArrayList<>();
+        if (scales.g == null && !scales.scalesGiven()) {
+            gs.addAll(MorphEvaluation.PAPER_GS);
+        } else {
+            for (ScaleOptions.Step s : scales.steps(null)) {
+                gs.add(s.g());
+            }
+        }
+        ScaleMapping mapping = scales.mappingOrFail();
+        MorphStrategy strategy = method.strategy(err, "eval");
+        if (json != null && json.toAbsolutePath().getParent() != null
+                && !Files.isDirectory(json.toAbsolutePath().getParent())) {
+            throw new CliException(json + ": cannot be written: the folder " + json.toAbsolutePath().getParent()
+                    + " does not exist");
+        }
         List<PairsCsv.Row> rows = pairs == null ? PairsCsv.readResource(EvalCommand.class, BUNDLED_PAIRS)
                 : MorphCommand.readPairs(pairs);
-        if (!Metrics.available() || rows.isEmpty() || steps.length == 0) {
-            throw Metrics.notAvailable("the evaluation (org.tafbm.metrics.MorphEvaluation)");
+        MorphEvaluation.Result result = MorphEvaluation.of(strategy).withGs(gs).withScaleMapping(mapping)
+                .evaluateRows(rows);
+        out.println("Pairs: " + (pairs == null ? "the bundled NLS Helsinki 1:50k pairs (CC BY 4.0, National Land"
+                + " Survey of Finland)" : pairs.toString()));
+        out.print(result.toTable());
+        out.flush();
+        reportFailures(err, "eval", result);
+        if (json != null) {
+            try (Writer w = Files.newBufferedWriter(json, StandardCharsets.UTF_8)) {
+                result.writeJson(w);
+                w.write(System.lineSeparator());
+            } catch (IOException | UncheckedIOException e) {
+                throw new CliException(json + ": cannot be written: " + e.getMessage());
+            }
         }
         return 0;
+    }
+
+    /** One line on stderr for the pairs the evaluation left out (how many, why, the first), if any. */
+    static void reportFailures(PrintWriter err, String command, MorphEvaluation.Result result) {
+        if (result.failures().isEmpty()) {
+            return;
+        }
+        Map<String, Integer> byReason = new TreeMap<>();
+        for (MorphEvaluation.Failure f : result.failures()) {
+            byReason.merge(f.reason(), 1, Integer::sum);
+        }
+        MorphEvaluation.Failure first = result.failures().get(0);
+        err.println("tafbm " + command + ": note: " + result.failures().size() + " of " + result.pairs()
+                + " pairs left out " + byReason + " (first: id " + first.id() + ": " + first.reason() + ")");
+        err.flush();
     }
 }

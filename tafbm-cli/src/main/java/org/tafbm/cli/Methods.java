@@ -8,6 +8,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.function.Function;
+import org.tafbm.morph.LinearMorpher;
 import org.tafbm.morph.MorphStrategy;
 import org.tafbm.morph.TafbmMorpher;
 import org.tafbm.morph.TafbmOptions;
@@ -22,6 +23,7 @@ final class Methods {
 
     static {
         REGISTRY.put("tafbm", TafbmMorpher::new);
+        REGISTRY.put("linear", options -> new LinearMorpher());
     }
 
     private Methods() {

@@ -1,30 +1,34 @@
 package org.tafbm.cli;
 
+import java.util.ArrayList;
+import java.util.List;
 import org.locationtech.jts.geom.Polygon;
+import org.tafbm.cli.render.Building;
+import org.tafbm.metrics.MorphEvaluation;
+import org.tafbm.metrics.TurningFunctionDistance;
+import org.tafbm.morph.MorphStrategy;
+import org.tafbm.scale.ScaleMapping;
 
 /**
  * Where the command line meets the metrics of tafbm-core (the turning function distance and the evaluation of
- * Table 2). Kept in one place so that wiring them is a change here only.
+ * Table 2), kept in one place.
  */
 final class Metrics {
     private Metrics() {
     }
 
-    /** Whether this build has the metrics. */
-    static boolean available() {
-        return false;
-    }
-
-    /**
-     * The raw Arkin turning function distance between two polygons, in radians.
-     *
-     * @throws CliException when this build has no turning function distance
-     */
+    /** The raw Arkin turning function distance between the outer rings of two polygons, in radians. */
     static double turningFunctionDistance(Polygon a, Polygon b) {
-        throw notAvailable("the turning function distance (org.tafbm.metrics.TurningFunctionDistance)");
+        return TurningFunctionDistance.distance(a, b);
     }
 
-    static CliException notAvailable(String what) {
-        return new CliException(what + " is not available in this build", 1);
+    /** The evaluation of already planned buildings (the demo's neighbourhood). */
+    static MorphEvaluation.Result evaluate(List<Building> buildings, MorphStrategy strategy, List<Double> gs,
+            ScaleMapping mapping) {
+        List<MorphEvaluation.Pair> pairs = new ArrayList<>(buildings.size());
+        for (Building b : buildings) {
+            pairs.add(new MorphEvaluation.Pair(b.id(), b.detailed(), b.generalized()));
+        }
+        return MorphEvaluation.evaluate(pairs, strategy, gs, mapping);
     }
 }

@@ -51,9 +51,6 @@ final class TfdCommand implements Callable<Integer> {
             throw new CliException(out + ": tfd writes CSV (the name must end in .csv)", 2);
         }
         List<PairsCsv.Row> rows = MorphCommand.readPairs(pairs);
-        if (!Metrics.available()) {
-            throw Metrics.notAvailable("the turning function distance (org.tafbm.metrics.TurningFunctionDistance)");
-        }
         WKTReader wkt = new WKTReader(new GeometryFactory());
         int ok = 0;
         int bad = 0;

@@ -107,6 +107,7 @@ class RenderCommandTest {
         Path out = dir.resolve("demo");
         Cli.Result r = Cli.run("demo", "--out", out.toString(), "--count", "30", "--steps", "11");
         assertThat(r.code()).as(r.err()).isZero();
+        assertThat(r.out()).contains("Table 2 on these 30 buildings").contains("a_degree").contains("b_degree");
         assertThat(out.resolve("strip.png")).isRegularFile();
         assertThat(out.resolve("zoom.gif")).isRegularFile();
         String html = Files.readString(out.resolve("index.html"));
