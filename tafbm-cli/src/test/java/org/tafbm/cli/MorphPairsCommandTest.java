@@ -276,6 +276,7 @@ class MorphPairsCommandTest {
                 new String[] {"morph", "--pairs", pairs, "--g", "0.5", "--angle-tolerance", "95", "--out", out},
                 new String[] {"morph", "--pairs", pairs, "--g", "0.5", "--out", dir.resolve("o.txt").toString()},
                 new String[] {"morph", "--g", "0.5", "--out", out},
+                new String[] {"morph", "--pairs", pairs, "--g", "0.5", "--out", pairs},
                 new String[] {"morph", "--pairs", pairs, "--g", "0.5", "--bogus", "--out", out})) {
             Cli.Result r = Cli.run(args);
             assertThat(r.code()).as(String.join(" ", args) + "\n" + r.err()).isEqualTo(2);
