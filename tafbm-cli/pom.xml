@@ -53,6 +53,12 @@
         </configuration>
       </plugin>
       <plugin>
+        <!-- rebuild the thin jar every time: otherwise a second `mvn package` finds target/tafbm.jar up to date,
+             and the shade plugin would shade the already shaded jar again -->
+        <groupId>org.apache.maven.plugins</groupId><artifactId>maven-jar-plugin</artifactId>
+        <configuration><forceCreation>true</forceCreation></configuration>
+      </plugin>
+      <plugin>
         <groupId>org.apache.maven.plugins</groupId><artifactId>maven-shade-plugin</artifactId>
         <executions>
           <execution>
