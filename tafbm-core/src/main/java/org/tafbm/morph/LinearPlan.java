@@ -13,6 +13,7 @@ import org.locationtech.jts.geom.PrecisionModel;
 import org.locationtech.jts.operation.overlayng.OverlayNG;
 import org.locationtech.jts.operation.overlayng.OverlayNGRobust;
 import org.locationtech.jts.operation.valid.IsValidOp;
+import org.tafbm.internal.HoleMatching;
 import org.tafbm.internal.InputChecks;
 
 /**
@@ -51,50 +52,23 @@ final class LinearPlan implements MorphPlan {
 
         int na = a.getNumInteriorRing();
         int nb = b.getNumInteriorRing();
-        GeometryFactory f = a.getFactory();
-        Polygon[] ha = new Polygon[na];
-        Polygon[] hb = new Polygon[nb];
-        for (int i = 0; i < na; i++) {
-            ha[i] = f.createPolygon(f.createLinearRing(a.getInteriorRingN(i).getCoordinates()));
-        }
-        for (int j = 0; j < nb; j++) {
-            hb[j] = f.createPolygon(f.createLinearRing(b.getInteriorRingN(j).getCoordinates()));
-        }
-        // Greedy one-to-one pairing by overlap area, largest first.
-        List<double[]> overlaps = new ArrayList<>();
-        for (int i = 0; i < na; i++) {
-            for (int j = 0; j < nb; j++) {
-                if (ha[i].getEnvelopeInternal().intersects(hb[j].getEnvelopeInternal())) {
-                    // OverlayNGRobust: JTS's overlay with snapping fallbacks, no TopologyException on valid rings
-                    double area = OverlayNGRobust.overlay(ha[i], hb[j], OverlayNG.INTERSECTION).getArea();
-                    if (area > 0) {
-                        overlaps.add(new double[] {area, i, j});
-                    }
-                }
-            }
-        }
-        overlaps.sort((p, q) -> Double.compare(q[0], p[0]));
-        boolean[] usedA = new boolean[na];
-        boolean[] usedB = new boolean[nb];
+        HoleMatching holes = HoleMatching.of(a, b);
         List<Pair> pairs = new ArrayList<>();
-        for (double[] o : overlaps) {
-            int i = (int) o[1];
-            int j = (int) o[2];
-            if (!usedA[i] && !usedB[j]) {
-                usedA[i] = true;
-                usedB[j] = true;
-                pairs.add(Pair.of(ring(a.getInteriorRingN(i)), ring(b.getInteriorRingN(j))));
-            }
+        for (int[] ij : holes.pairs()) {
+            pairs.add(Pair.of(ring(a.getInteriorRingN(ij[0])), ring(b.getInteriorRingN(ij[1]))));
         }
         List<Lone> lone = new ArrayList<>();
+        GeometryFactory f = a.getFactory();
         for (int i = 0; i < na; i++) {
-            if (!usedA[i]) {
-                lone.add(Lone.of(ha[i], ring(a.getInteriorRingN(i)), true));
+            if (!holes.isPairedA(i)) {
+                lone.add(Lone.of(f.createPolygon(a.getInteriorRingN(i).getCoordinates()),
+                        ring(a.getInteriorRingN(i)), true));
             }
         }
         for (int j = 0; j < nb; j++) {
-            if (!usedB[j]) {
-                lone.add(Lone.of(hb[j], ring(b.getInteriorRingN(j)), false));
+            if (!holes.isPairedB(j)) {
+                lone.add(Lone.of(f.createPolygon(b.getInteriorRingN(j).getCoordinates()),
+                        ring(b.getInteriorRingN(j)), false));
             }
         }
         return new LinearPlan(a, b, shell, pairs.toArray(new Pair[0]), lone.toArray(new Lone[0]));

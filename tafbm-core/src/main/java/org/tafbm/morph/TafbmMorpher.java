@@ -8,6 +8,7 @@ import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.GeometryFactory;
 import org.locationtech.jts.geom.LinearRing;
 import org.locationtech.jts.geom.Polygon;
+import org.tafbm.internal.HoleMatching;
 import org.tafbm.internal.InputChecks;
 import org.tafbm.internal.RingPlan;
 import org.tafbm.internal.Rings;
@@ -188,53 +189,25 @@ public final class TafbmMorpher implements MorphStrategy {
         return RingPlan.of(m, anchor, pinRule, centre, shift);
     }
 
-    /** Greedy one-to-one matching of holes by overlap area, largest first. */
+    /** Holes paired by {@link HoleMatching}: paired ones morph like the shell, the others are scaled. */
     private void matchHoles(GeometryFactory f, Polygon a, Polygon b, Coordinate shift, List<RingPlan> matched,
             List<TafbmPlan.ScaledHole> lonely) {
         int na = a.getNumInteriorRing();
         int nb = b.getNumInteriorRing();
-        if (na == 0 && nb == 0) {
-            return;
-        }
-        Polygon[] ha = new Polygon[na];
-        Polygon[] hb = new Polygon[nb];
-        for (int i = 0; i < na; i++) {
-            ha[i] = f.createPolygon(a.getInteriorRingN(i).getCoordinates());
-        }
-        for (int j = 0; j < nb; j++) {
-            hb[j] = f.createPolygon(b.getInteriorRingN(j).getCoordinates());
-        }
-        List<double[]> overlaps = new ArrayList<>();
-        for (int i = 0; i < na; i++) {
-            for (int j = 0; j < nb; j++) {
-                if (ha[i].getEnvelopeInternal().intersects(hb[j].getEnvelopeInternal())) {
-                    double area = ha[i].intersection(hb[j]).getArea();
-                    if (area > 0) {
-                        overlaps.add(new double[] {area, i, j});
-                    }
-                }
-            }
-        }
-        overlaps.sort((x, y) -> Double.compare(y[0], x[0]));
-        boolean[] usedA = new boolean[na];
-        boolean[] usedB = new boolean[nb];
-        for (double[] o : overlaps) {
-            int i = (int) o[1];
-            int j = (int) o[2];
-            if (!usedA[i] && !usedB[j]) {
-                usedA[i] = true;
-                usedB[j] = true;
-                matched.add(ringPlan(a.getInteriorRingN(i), b.getInteriorRingN(j), options.radiusFor(hb[j].getArea()),
-                        null, ha[i].getCentroid().getCoordinate(), shift, "hole " + i));
-            }
+        HoleMatching holes = HoleMatching.of(a, b);
+        for (int[] ij : holes.pairs()) {
+            Polygon hb = f.createPolygon(b.getInteriorRingN(ij[1]).getCoordinates());
+            Polygon ha = f.createPolygon(a.getInteriorRingN(ij[0]).getCoordinates());
+            matched.add(ringPlan(a.getInteriorRingN(ij[0]), b.getInteriorRingN(ij[1]), options.radiusFor(hb.getArea()),
+                    null, ha.getCentroid().getCoordinate(), shift, "hole " + ij[0]));
         }
         for (int i = 0; i < na; i++) {
-            if (!usedA[i]) {
+            if (!holes.isPairedA(i)) {
                 lonely.add(new TafbmPlan.ScaledHole(f, cw(a.getInteriorRingN(i)), true, b));
             }
         }
         for (int j = 0; j < nb; j++) {
-            if (!usedB[j]) {
+            if (!holes.isPairedB(j)) {
                 lonely.add(new TafbmPlan.ScaledHole(f, cw(b.getInteriorRingN(j)), false, a));
             }
         }

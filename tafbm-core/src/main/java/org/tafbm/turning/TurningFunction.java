@@ -65,9 +65,9 @@ public final class TurningFunction {
      * {@link Rings#cleanCcw} returns it. The array is copied.
      */
     public static TurningFunction ofCleanCcw(Coordinate[] openCcw) {
-        if (openCcw.length < 3) {
-            throw new IllegalArgumentException("A turning function needs at least 3 distinct vertices, got "
-                    + openCcw.length);
+        if (openCcw.length < 3 || Rings.signedArea(openCcw) == 0) {
+            throw new IllegalArgumentException("A turning function needs at least 3 distinct, non-collinear vertices,"
+                    + " got " + openCcw.length + (openCcw.length >= 3 ? " on one line" : ""));
         }
         Coordinate[] copy = new Coordinate[openCcw.length];
         for (int i = 0; i < copy.length; i++) {

@@ -1,0 +1,83 @@
+package org.tafbm.internal;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.locationtech.jts.geom.GeometryFactory;
+import org.locationtech.jts.geom.Polygon;
+import org.locationtech.jts.operation.overlayng.OverlayNG;
+import org.locationtech.jts.operation.overlayng.OverlayNGRobust;
+
+/**
+ * Pairs the holes of a with the holes of b one to one, greedily by overlap area, largest first; holes that
+ * overlap no free partner stay unpaired. Shared by every morph so they agree on which courtyard is which. Not API.
+ */
+public final class HoleMatching {
+    private final int[][] pairs;
+    private final boolean[] pairedA;
+    private final boolean[] pairedB;
+
+    private HoleMatching(int[][] pairs, boolean[] pairedA, boolean[] pairedB) {
+        this.pairs = pairs;
+        this.pairedA = pairedA;
+        this.pairedB = pairedB;
+    }
+
+    /** Matches the holes of two polygons. */
+    public static HoleMatching of(Polygon a, Polygon b) {
+        int na = a.getNumInteriorRing();
+        int nb = b.getNumInteriorRing();
+        boolean[] usedA = new boolean[na];
+        boolean[] usedB = new boolean[nb];
+        if (na == 0 || nb == 0) {
+            return new HoleMatching(new int[0][], usedA, usedB);
+        }
+        GeometryFactory f = a.getFactory();
+        Polygon[] ha = new Polygon[na];
+        Polygon[] hb = new Polygon[nb];
+        for (int i = 0; i < na; i++) {
+            ha[i] = f.createPolygon(a.getInteriorRingN(i).getCoordinates());
+        }
+        for (int j = 0; j < nb; j++) {
+            hb[j] = f.createPolygon(b.getInteriorRingN(j).getCoordinates());
+        }
+        List<double[]> overlaps = new ArrayList<>();
+        for (int i = 0; i < na; i++) {
+            for (int j = 0; j < nb; j++) {
+                if (ha[i].getEnvelopeInternal().intersects(hb[j].getEnvelopeInternal())) {
+                    // OverlayNGRobust: JTS's overlay with snapping fallbacks, no TopologyException on valid rings
+                    double area = OverlayNGRobust.overlay(ha[i], hb[j], OverlayNG.INTERSECTION).getArea();
+                    if (area > 0) {
+                        overlaps.add(new double[] {area, i, j});
+                    }
+                }
+            }
+        }
+        overlaps.sort((x, y) -> Double.compare(y[0], x[0]));
+        List<int[]> out = new ArrayList<>();
+        for (double[] o : overlaps) {
+            int i = (int) o[1];
+            int j = (int) o[2];
+            if (!usedA[i] && !usedB[j]) {
+                usedA[i] = true;
+                usedB[j] = true;
+                out.add(new int[] {i, j});
+            }
+        }
+        return new HoleMatching(out.toArray(new int[0][]), usedA, usedB);
+    }
+
+    /** The pairs {hole of a, hole of b}, largest overlap first. */
+    public int[][] pairs() {
+        return pairs.clone();
+    }
+
+    /** Whether hole i of a has a partner in b. */
+    public boolean isPairedA(int i) {
+        return pairedA[i];
+    }
+
+    /** Whether hole j of b has a partner in a. */
+    public boolean isPairedB(int j) {
+        return pairedB[j];
+    }
+}
