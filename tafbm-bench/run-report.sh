@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
-# Full mode: all benchmarks at their default sizes with -prof gc, JSON to tafbm-bench/results/jmh-result.json,
-# a short -prof stack run of the NLS and process benchmarks to tafbm-bench/results/stack-profile.txt, then
-# BENCHMARKS.md at the project root from both (org.tafbm.bench.Report). About 10-12 minutes on 2 cores.
+# Full mode, about 11 minutes on 2 cores. Runs, each with -prof gc (bytes allocated per operation):
+#   1. MorphBenchmark and TransformationBenchmark, -f 1 -wi 5 -i 5 -w 2s -r 2s (plan: 1,000 / 10,000 / 100,000
+#      pairs; at, copyFloor, linearAt, simplify: 1,000 / 10,000 pairs; one 1,000-feature layer);
+#   2. ScalingBenchmark, -f 1 -wi 5 -i 5 -w 1s -r 1s (10 / 100 / 1,000 / 10,000 vertices × rectangle / coarse);
+#   3. BreakdownBenchmark (diagnostic), same settings as 2;
+# merges their JSON into tafbm-bench/results/jmh-result.json, then a short -prof stack run of the NLS and process
+# benchmarks into tafbm-bench/results/stack-profile.txt, then writes BENCHMARKS.md at the project root
+# (org.tafbm.bench.Report), including tafbm-bench/results/notes.md when present.
 #
-# Sizes (the @Param defaults): MorphBenchmark.plan 1,000 / 10,000 / 100,000 pairs, the other MorphBenchmark
-# methods 1,000 / 10,000, ScalingBenchmark 10 / 100 / 1,000 / 10,000 vertices × rectangle / coarse,
-# TransformationBenchmark one 1,000-feature layer.
-#
-#   JMH_OPTS="-f 1 -wi 3 -i 10 -w 2s -r 2s" tafbm-bench/run-report.sh   # other iteration settings
+#   MAIN_OPTS="..." SCALING_OPTS="..." tafbm-bench/run-report.sh   # other iteration settings
 #   REPORT_ONLY=1 tafbm-bench/run-report.sh    # rewrite BENCHMARKS.md from the last run's files (e.g. after
 #                                              # editing tafbm-bench/results/notes.md), no benchmarks
 set -euo pipefail
@@ -20,21 +21,31 @@ if [[ ! -f "$JAR" ]]; then
 fi
 
 if [[ -z "${REPORT_ONLY:-}" ]]; then
-  JMH_OPTS=${JMH_OPTS:--f 1 -wi 2 -i 5 -w 2s -r 2s}
-  STACK_OPTS="-f 1 -wi 1 -i 2 -w 2s -r 2s -p pairs=1000"
+  MAIN_OPTS=${MAIN_OPTS:--f 1 -wi 5 -i 5 -w 2s -r 2s}
+  SCALING_OPTS=${SCALING_OPTS:--f 1 -wi 5 -i 5 -w 1s -r 1s}
+  MAIN_REGEX='org\.tafbm\.bench\.(MorphBenchmark|TransformationBenchmark)\.'
+  STACK_OPTS="-f 1 -wi 3 -i 2 -w 2s -r 2s -p pairs=1000"
   STACK_PROF="stack:lines=4;top=12;detailLine=false"
   STACK_REGEX='MorphBenchmark\.(plan|at|copyFloor|linearAt)$|TransformationBenchmark\.morphWarm$'
+  tmp="$(mktemp -d)"
+  trap 'rm -rf "$tmp"' EXIT
   load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
   started="$(date -u +%Y-%m-%dT%H:%MZ)"
   # shellcheck disable=SC2086
-  java -jar "$JAR" $JMH_OPTS -prof gc -rf json -rff "$OUT/jmh-result.json" 2>&1 | tee "$OUT/jmh-log.txt"
+  {
+    java -jar "$JAR" "$MAIN_REGEX" $MAIN_OPTS -prof gc -rf json -rff "$tmp/main.json"
+    java -jar "$JAR" 'org\.tafbm\.bench\.ScalingBenchmark\.' $SCALING_OPTS -prof gc -rf json -rff "$tmp/scaling.json"
+    java -jar "$JAR" 'org\.tafbm\.bench\.BreakdownBenchmark\.' $SCALING_OPTS -prof gc -rf json -rff "$tmp/breakdown.json"
+  } 2>&1 | tee "$OUT/jmh-log.txt"
+  java -cp "$JAR" org.tafbm.bench.Report --merge-json "$OUT/jmh-result.json" \
+    "$tmp/main.json" "$tmp/scaling.json" "$tmp/breakdown.json"
   # shellcheck disable=SC2086
   java -jar "$JAR" "$STACK_REGEX" $STACK_OPTS -prof "$STACK_PROF" 2>&1 | tee "$OUT/stack-profile.txt"
   load_after="$(cut -d' ' -f1-3 /proc/loadavg)"
   ended="$(date -u +%Y-%m-%dT%H:%MZ)"
   {
     echo "LOAD=1/5/15-min load averages: $load_before at the start ($started), $load_after at the end ($ended)"
-    echo "COMMAND=java -jar $JAR $JMH_OPTS -prof gc -rf json -rff $OUT/jmh-result.json; java -jar $JAR '$STACK_REGEX' $STACK_OPTS -prof '$STACK_PROF'"
+    echo "COMMAND=java -jar $JAR '$MAIN_REGEX' $MAIN_OPTS -prof gc; java -jar $JAR 'org\\.tafbm\\.bench\\.(ScalingBenchmark|BreakdownBenchmark)\\.' $SCALING_OPTS -prof gc (two runs); java -jar $JAR '$STACK_REGEX' $STACK_OPTS -prof '$STACK_PROF'"
   } > "$OUT/run-info.txt"
 fi
 

@@ -86,6 +86,10 @@ public final class Report {
     }
 
     public static void main(String[] args) throws IOException {
+        if (args.length > 0 && args[0].equals("--merge-json")) {
+            merge(args);
+            return;
+        }
         Path outFile = Path.of("BENCHMARKS.md");
         Path stack = null;
         Path notes = null;
@@ -123,6 +127,32 @@ public final class Report {
         String md = r.render(stack, notes, load, command);
         Files.writeString(outFile, md, StandardCharsets.UTF_8);
         System.out.println("Wrote " + outFile + " from " + results.size() + " JMH results");
+    }
+
+    /**
+     * {@code --merge-json out.json in.json...}: one JMH JSON array holding the results of several runs, in order
+     * (JMH writes one array per run).
+     */
+    static void merge(String[] args) throws IOException {
+        if (args.length < 3) {
+            throw new IllegalArgumentException("usage: Report --merge-json out.json in.json...");
+        }
+        List<String> parts = new ArrayList<>();
+        for (int i = 2; i < args.length; i++) {
+            String t = Files.readString(Path.of(args[i]), StandardCharsets.UTF_8).strip();
+            Json.array(Json.parse(t)); // fails loudly on a file that is not JSON
+            if (!t.startsWith("[") || !t.endsWith("]")) {
+                throw new IllegalArgumentException(args[i] + ": not a JMH result array");
+            }
+            String body = t.substring(1, t.length() - 1).strip();
+            if (!body.isEmpty()) {
+                parts.add(body);
+            }
+        }
+        String merged = "[\n    " + String.join(",\n    ", parts) + "\n]\n";
+        Json.parse(merged);
+        Files.writeString(Path.of(args[1]), merged, StandardCharsets.UTF_8);
+        System.out.println("Merged " + (args.length - 2) + " JMH result files into " + args[1]);
     }
 
     private static String value(String[] args, int i, String option) {
@@ -220,6 +250,7 @@ public final class Report {
         scaling();
         transformation();
         evidence(stack);
+        breakdown();
         if (notes != null && Files.exists(notes)) {
             line("## Analysis");
             line();
@@ -642,6 +673,43 @@ public final class Report {
                 line();
             }
         }
+    }
+
+    private void breakdown() {
+        String bd = "BreakdownBenchmark.";
+        if (results.stream().noneMatch(r -> r.name().startsWith(bd))) {
+            return;
+        }
+        line("## Evidence: where at's time goes (BreakdownBenchmark, diagnostic)");
+        line();
+        line("TafbmPlan.evaluate checks every regular result: the shell with the internal O(n²) ring scan "
+                + "(`Validity.isSimpleCcwRing`, rings up to 256 vertices, so every NLS shell), and a result with "
+                + "holes once more as a whole with JTS `IsValidOp`. Here `at` is split by subset of the 1,000 pairs "
+                + "and the two checks are timed alone on precomputed morphs of the same pairs over the sweep.");
+        line();
+        line("| benchmark | subset | ns per footprint | B allocated |");
+        line("|---|---|---:|---:|");
+        for (String sub : paramValues(bd + "at", "subset")) {
+            find(bd + "at", "subset", sub).ifPresent(r -> line("| `at` | " + sub + " | " + fmt(r.score()) + " ± "
+                    + fmt(r.error()) + " | " + alloc(r) + " |"));
+        }
+        find(bd + "shellCheck").ifPresent(r -> line("| `shellCheck` (ring scan) | noHoles | " + fmt(r.score())
+                + " ± " + fmt(r.error()) + " | " + alloc(r) + " |"));
+        find(bd + "polygonCheck").ifPresent(r -> line("| `polygonCheck` (IsValidOp) | holes | " + fmt(r.score())
+                + " ± " + fmt(r.error()) + " | " + alloc(r) + " |"));
+        line();
+        List<NlsPairs.Pair> set = Arrays.asList(NlsPairs.tiled(BreakdownBenchmark.PAIRS));
+        long holed = set.stream().filter(BreakdownBenchmark::hasHoles).count();
+        line("Of the " + big(set.size()) + " pairs, " + holed + " have a hole in a or b ("
+                + fmt(100.0 * holed / set.size()) + "%).");
+        Optional<Result> no = find(bd + "at", "subset", "noHoles");
+        Optional<Result> yes = find(bd + "at", "subset", "holes");
+        if (no.isPresent() && yes.isPresent()) {
+            double share = holed * yes.get().score() / (holed * yes.get().score()
+                    + (set.size() - holed) * no.get().score());
+            line("Weighted by count, the pairs with holes take " + fmt(100 * share) + "% of `at`'s time.");
+        }
+        line();
     }
 
     /** The "Secondary result ...:stack" blocks of a JMH log. */
