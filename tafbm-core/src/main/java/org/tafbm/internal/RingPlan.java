@@ -324,6 +324,7 @@ public final class RingPlan {
         double y = g * pinAy + h * pinBy;
         out[0] = new Coordinate(x, y);
         int k = 1;
+        boolean startWritten = true; // whether the vertex where the current side starts is in out
         for (int s = 0; s < n; s++) {
             int i = (pin + s) % n;
             double ux = g * ax[i] + h * bx[i];
@@ -340,12 +341,14 @@ public final class RingPlan {
             }
             x += corrected * ux;
             y += corrected * uy;
-            if (corrected < tiny) {
+            if (corrected < tiny && startWritten) {
                 continue; // a side that has all but vanished (g near 0 or 1): its end merges into its start
             }
+            // (a vanished side whose start was left out as collinear keeps its end instead: that is the corner)
             if (emit[i] && k < outCount) {
                 out[k++] = new Coordinate(x, y);
             }
+            startWritten = emit[i];
         }
         while (k > 1 && Math.abs(out[k - 1].x - out[0].x) + Math.abs(out[k - 1].y - out[0].y) < tiny) {
             k--; // the sides closing the ring have vanished: the last vertex is the start

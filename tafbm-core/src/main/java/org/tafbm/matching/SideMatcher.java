@@ -17,7 +17,8 @@ import org.locationtech.jts.index.strtree.STRtree;
  * <ul>
  *   <li><b>Start pair.</b> The b vertex closest to its a split point (P1 of section 4.1) starts both rings,
  *       so the segmentation is anchored where a and b agree best.</li>
- *   <li><b>Cyclic order.</b> Nearest-vertex assignment can map b vertices out of order. The split points kept
+ *   <li><b>Cyclic order.</b> Nearest-vertex assignment can map b vertices out of order, or several onto one a
+ *       vertex (then only the closest of them keeps it). The split points kept
  *       are a longest increasing run of their arc positions along a (a longest increasing subsequence,
  *       O(N_b log N_b)); each b vertex left out is re-placed at the nearest point of a's boundary between its
  *       neighbours' split points. The subsets are therefore always a cyclically ordered partition.</li>
@@ -34,7 +35,7 @@ import org.locationtech.jts.index.strtree.STRtree;
  *
  * <p>Rings are open (no closing point), counter-clockwise, without repeated points (as
  * {@link org.tafbm.internal.Rings#cleanCcw} gives them). Cost: O(N_a + N_b log N_a) for the nearest vertices
- * (STR-tree above a few hundred vertex pairs, plain scan below), plus the boundary projections of re-placed
+ * (STR-tree above 4,096 vertex pairs, plain scan below), plus the boundary projections of re-placed
  * vertices, each over the arc its neighbours allow.
  *
  * <p>Immutable and thread-safe.
@@ -72,9 +73,8 @@ public final class SideMatcher {
      * @param b the generalized ring: same
      */
     public SideMatching match(Coordinate[] a, Coordinate[] b) {
-        if (a == null || b == null || a.length < 3 || b.length < 3) {
-            throw new IllegalArgumentException("Both rings need at least 3 vertices");
-        }
+        checkRing(a, "a");
+        checkRing(b, "b");
         int n = a.length;
         int m = b.length;
         double[] cum = new double[n + 1];
@@ -120,8 +120,7 @@ public final class SideMatcher {
             t[jj] = jj == 0 ? 0 : v;
         }
         // 3. keep a longest increasing run; re-place the others between their neighbours
-        boolean[] keep = longestIncreasing(t);
-        keep[0] = true;
+        boolean[] keep = keepRun(t, dist, j0);
         double lower = 0;
         for (int jj = 1; jj < m; jj++) {
             if (keep[jj] && t[jj] >= lower) {
@@ -145,6 +144,21 @@ public final class SideMatcher {
             lower = t[jj];
         }
         return build(a, b, cum, j0, origin, t, eps);
+    }
+
+    private static void checkRing(Coordinate[] r, String what) {
+        if (r == null || r.length < 3) {
+            throw new IllegalArgumentException("Ring " + what + " needs at least 3 vertices");
+        }
+        for (int i = 0; i < r.length; i++) {
+            if (r[i].equals2D(r[(i + 1) % r.length])) {
+                throw new IllegalArgumentException("Ring " + what + " repeats vertex " + i
+                        + " (or is closed): give it open and without repeated points, as Rings.cleanCcw does");
+            }
+        }
+        if (!(org.tafbm.internal.Rings.signedArea(r) > 0)) {
+            throw new IllegalArgumentException("Ring " + what + " must be counter-clockwise with positive area");
+        }
     }
 
     private SideMatching build(Coordinate[] a, Coordinate[] b, double[] cum, int j0, double origin, double[] t,
@@ -393,6 +407,34 @@ public final class SideMatcher {
 
     private static Coordinate point(Coordinate[] a, Object item) {
         return item instanceof Integer i ? a[i] : (Coordinate) item;
+    }
+
+    /**
+     * The split points kept as they are: of the b vertices that share one split point only the closest stays a
+     * candidate (the start pair for the first), then a longest increasing run of the candidates.
+     */
+    private static boolean[] keepRun(double[] t, double[] dist, int j0) {
+        int m = t.length;
+        java.util.Map<Double, Integer> closest = new java.util.HashMap<>();
+        closest.put(0.0, 0);
+        for (int jj = 1; jj < m; jj++) {
+            Integer other = closest.get(t[jj]);
+            if (other == null || (other != 0 && dist[(j0 + jj) % m] < dist[(j0 + other) % m])) {
+                closest.put(t[jj], jj);
+            }
+        }
+        int[] candidates = closest.values().stream().mapToInt(Integer::intValue).sorted().toArray();
+        double[] ct = new double[candidates.length];
+        for (int k = 0; k < candidates.length; k++) {
+            ct[k] = t[candidates[k]];
+        }
+        boolean[] run = longestIncreasing(ct);
+        boolean[] keep = new boolean[m];
+        for (int k = 0; k < candidates.length; k++) {
+            keep[candidates[k]] = run[k];
+        }
+        keep[0] = true;
+        return keep;
     }
 
     /**

@@ -74,14 +74,16 @@ final class LinearPlan implements MorphPlan {
         return new LinearPlan(a, b, shell, pairs.toArray(new Pair[0]), lone.toArray(new Lone[0]));
     }
 
+    /** A copy of a: the plan's own stays out of reach of callers. */
     @Override
     public Polygon detailed() {
-        return a;
+        return (Polygon) a.copy();
     }
 
+    /** A copy of b. */
     @Override
     public Polygon generalized() {
-        return b;
+        return (Polygon) b.copy();
     }
 
     @Override

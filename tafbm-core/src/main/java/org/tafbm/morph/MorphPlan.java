@@ -7,14 +7,15 @@ import org.locationtech.jts.geom.Polygon;
  * A precomputed morph between a detailed footprint a and a generalized footprint b.
  *
  * <p>Plans are immutable and safe to share between threads (GeoServer renders many maps at once). Evaluating a
- * plan never mutates it or its inputs; each call allocates only its result.
+ * plan never mutates it or its inputs. Implementations say what an evaluation costs; TAFBM's is O(m) for the
+ * construction and allocates only its result, plus an exact validity check of that result.
  */
 public interface MorphPlan {
 
-    /** The detailed footprint a as the plan received it (do not mutate it). */
+    /** The detailed footprint a as the plan received it (a copy: changing it does not change the plan). */
     Polygon detailed();
 
-    /** The generalized footprint b as the plan received it (do not mutate it). */
+    /** The generalized footprint b as the plan received it (a copy). */
     Polygon generalized();
 
     /**

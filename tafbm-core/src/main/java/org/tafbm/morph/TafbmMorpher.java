@@ -144,7 +144,7 @@ public final class TafbmMorpher implements MorphStrategy {
                 if (shell == null) {
                     shell = candidate;
                 }
-                if (probesValid(candidate)) {
+                if (probesValid(candidate, f)) {
                     shell = candidate;
                     used = radius * factor;
                     shift = frame;
@@ -152,17 +152,17 @@ public final class TafbmMorpher implements MorphStrategy {
                 }
             }
         }
-        List<RingPlan> matched = new ArrayList<>();
+        List<TafbmPlan.MatchedHole> matched = new ArrayList<>();
         List<TafbmPlan.ScaledHole> lonely = new ArrayList<>();
         matchHoles(f, a, b, shift, matched, lonely);
         return new TafbmPlan(a, b, shell, matched, lonely, used);
     }
 
     /** Whether the shell's construction is simple at a few g (a cheap plan-time check; evaluate checks all). */
-    private static boolean probesValid(RingPlan plan) {
+    private static boolean probesValid(RingPlan plan, GeometryFactory f) {
         for (double g : PROBES) {
             Coordinate[] c = plan.at(g);
-            if (c == null || (Validity.fastPath(c.length) && !Validity.isSimpleCcwRing(c))) {
+            if (c == null || !Validity.isSimpleShell(c, f)) {
                 return false;
             }
         }
@@ -190,7 +190,8 @@ public final class TafbmMorpher implements MorphStrategy {
     }
 
     /** Holes paired by {@link HoleMatching}: paired ones morph like the shell, the others are scaled. */
-    private void matchHoles(GeometryFactory f, Polygon a, Polygon b, Coordinate shift, List<RingPlan> matched,
+    private void matchHoles(GeometryFactory f, Polygon a, Polygon b, Coordinate shift,
+            List<TafbmPlan.MatchedHole> matched,
             List<TafbmPlan.ScaledHole> lonely) {
         int na = a.getNumInteriorRing();
         int nb = b.getNumInteriorRing();
@@ -198,8 +199,9 @@ public final class TafbmMorpher implements MorphStrategy {
         for (int[] ij : holes.pairs()) {
             Polygon hb = f.createPolygon(b.getInteriorRingN(ij[1]).getCoordinates());
             Polygon ha = f.createPolygon(a.getInteriorRingN(ij[0]).getCoordinates());
-            matched.add(ringPlan(a.getInteriorRingN(ij[0]), b.getInteriorRingN(ij[1]), options.radiusFor(hb.getArea()),
-                    null, ha.getCentroid().getCoordinate(), shift, "hole " + ij[0]));
+            RingPlan plan = ringPlan(a.getInteriorRingN(ij[0]), b.getInteriorRingN(ij[1]),
+                    options.radiusFor(hb.getArea()), null, ha.getCentroid().getCoordinate(), shift, "hole " + ij[0]);
+            matched.add(new TafbmPlan.MatchedHole(plan, cw(a.getInteriorRingN(ij[0])), cw(b.getInteriorRingN(ij[1]))));
         }
         for (int i = 0; i < na; i++) {
             if (!holes.isPairedA(i)) {

@@ -23,7 +23,7 @@ public final class TafbmOptions {
     /**
      * Which vertex stays on its straight path from a to b when no anchor is given (section 4.1): the rest of the
      * ring is built from it. Anchors given to {@link TafbmMorpher#plan(org.locationtech.jts.geom.Geometry,
-     * org.locationtech.jts.geom.Geometry, java.util.Collection)} always win (P3, the highest priority of P4).
+     * org.locationtech.jts.geom.Geometry, org.locationtech.jts.geom.Coordinate)} always win (P3, the highest priority of P4).
      */
     public enum StartPoint {
         /** P2: the vertex of a closest to a's centroid. */

@@ -25,7 +25,8 @@ import org.tafbm.internal.Validity;
  *       a's), so they appear or vanish continuously.</li>
  *   <li>Every result is checked. Where the construction is not valid, a fallback gives a valid polygon and says
  *       so ({@link MorphResult#reason()}): {@code hole-shrunk} (a hole that would cross the shell or another
- *       hole is shrunk, about a point inside both it and the shell, to the largest size that fits),
+ *       hole is shrunk, about a point inside both it and the shell, to the largest size that fits; a matched hole
+ *       whose own construction is not simple at g is replaced by the nearer end's hole first),
  *       {@code hole-dropped} (no part of the hole lies inside the shell),
  *       {@code invalid-intermediate} (the shell itself is not simple at this g: the nearer end, a for g ≥ ½ and
  *       b below, is returned).</li>
@@ -38,30 +39,44 @@ public final class TafbmPlan implements MorphPlan {
     private final Polygon b;
     private final GeometryFactory factory;
     private final RingPlan shell;
-    private final RingPlan[] matchedHoles;
+    private final MatchedHole[] matchedHoles;
     private final ScaledHole[] lonelyHoles;
-
+    /** Per hole (matched first, then lonely): the point a shrunk stand-in is scaled about, or null (find one). */
+    private final Coordinate[] holeCentres;
     private final double matchRadius;
 
-    TafbmPlan(Polygon a, Polygon b, RingPlan shell, List<RingPlan> matchedHoles, List<ScaledHole> lonelyHoles,
+    TafbmPlan(Polygon a, Polygon b, RingPlan shell, List<MatchedHole> matchedHoles, List<ScaledHole> lonelyHoles,
             double matchRadius) {
         this.matchRadius = matchRadius;
         this.a = a;
         this.b = b;
         this.factory = a.getFactory();
         this.shell = shell;
-        this.matchedHoles = matchedHoles.toArray(new RingPlan[0]);
+        this.matchedHoles = matchedHoles.toArray(new MatchedHole[0]);
         this.lonelyHoles = lonelyHoles.toArray(new ScaledHole[0]);
+        this.holeCentres = new Coordinate[this.matchedHoles.length + this.lonelyHoles.length];
+        for (int j = 0; j < this.lonelyHoles.length; j++) {
+            holeCentres[this.matchedHoles.length + j] = this.lonelyHoles[j].centre;
+        }
     }
 
+    /**
+     * A hole matched between a and b: its TAFBM plan, and its two ends (closed, clockwise) as the stand-in where
+     * the construction is not simple at some g (the nearer end, shrunk to fit by the hole repair).
+     */
+    record MatchedHole(RingPlan plan, Coordinate[] ofA, Coordinate[] ofB) {
+    }
+
+    /** A copy of a: the plan's own stays out of reach of callers. */
     @Override
     public Polygon detailed() {
-        return a;
+        return (Polygon) a.copy();
     }
 
+    /** A copy of b. */
     @Override
     public Polygon generalized() {
-        return b;
+        return (Polygon) b.copy();
     }
 
     @Override
@@ -108,7 +123,7 @@ public final class TafbmPlan implements MorphPlan {
             return MorphResult.ok((Polygon) b.copy(), g);
         }
         Coordinate[] outer = shell.at(g);
-        if (outer == null || !shellValid(outer)) {
+        if (outer == null || !Validity.isSimpleShell(outer, factory)) {
             return MorphResult.fallback((Polygon) (g >= 0.5 ? a : b).copy(), g, "invalid-intermediate");
         }
         LinearRing shellRing = factory.createLinearRing(outer);
@@ -116,24 +131,45 @@ public final class TafbmPlan implements MorphPlan {
         if (holes == 0) {
             return MorphResult.ok(factory.createPolygon(shellRing), g);
         }
-        List<Coordinate[]> rings = new ArrayList<>(holes);
+        Coordinate[][] rings = new Coordinate[holes][];
         boolean broken = false;
-        for (RingPlan h : matchedHoles) {
-            Coordinate[] c = h.at(g);
-            if (c == null || !Validity.isSimpleCcwRing(c)) {
-                broken = true; // handled by the hole repair below: shrink the hole's a and b shapes instead
-                c = null;
-            }
-            rings.add(c == null ? null : reversed(c));
-        }
-        List<Coordinate> centres = new ArrayList<>(holes);
         for (int i = 0; i < matchedHoles.length; i++) {
-            centres.add(null);
+            Coordinate[] c = matchedHoles[i].plan().at(g);
+            if (c == null || !Validity.isSimpleCcwRing(c)) {
+                broken = true; // the nearer end's hole stands in, and the repair shrinks it to fit
+                rings[i] = copy(g >= 0.5 ? matchedHoles[i].ofA() : matchedHoles[i].ofB()); // results own their points
+            } else {
+                rings[i] = reversed(c);
+            }
         }
-        for (ScaledHole h : lonelyHoles) {
-            rings.add(h.at(g));
-            centres.add(h.centre);
+        int vanished = 0;
+        for (int j = 0; j < lonelyHoles.length; j++) {
+            rings[matchedHoles.length + j] = lonelyHoles[j].at(g);
+            if (rings[matchedHoles.length + j] == null) {
+                vanished++;
+            }
         }
+        if (vanished > 0) { // a one-sided courtyard shrunk below a nanometre-scale size this close to its end
+            Coordinate[][] present = new Coordinate[holes - vanished][];
+            Coordinate[] centres = new Coordinate[holes - vanished];
+            int k = 0;
+            for (int i = 0; i < holes; i++) {
+                if (rings[i] != null) {
+                    centres[k] = holeCentres[i];
+                    present[k++] = rings[i];
+                }
+            }
+            rings = present;
+            if (rings.length == 0) {
+                return MorphResult.ok(factory.createPolygon(shellRing), g);
+            }
+            return finish(shellRing, rings, centres, broken, g);
+        }
+        return finish(shellRing, rings, holeCentres, broken, g);
+    }
+
+    private MorphResult finish(LinearRing shellRing, Coordinate[][] rings, Coordinate[] centres, boolean broken,
+            double g) {
         if (!broken) {
             Polygon p = polygon(shellRing, rings);
             if (IsValidOp.isValid(p)) {
@@ -143,33 +179,24 @@ public final class TafbmPlan implements MorphPlan {
         return repairHoles(shellRing, rings, centres, g);
     }
 
-    private boolean shellValid(Coordinate[] outer) {
-        if (Validity.fastPath(outer.length)) {
-            return Validity.isSimpleCcwRing(outer);
-        }
-        return Validity.signedAreaClosed(outer) > 0
-                && IsValidOp.isValid(factory.createPolygon(factory.createLinearRing(outer)));
-    }
-
     /**
      * Fits each hole that does not fit (it crosses the shell or another hole, or is not simple) by shrinking it
      * about a point inside both the hole and the shell, to the largest factor that fits (bisection on the factor,
      * so the shrunk hole changes little between neighbouring g); drops it when no part of it lies inside the
      * shell. Holes are taken in order, each fitted against the shell and the holes already kept.
      */
-    private MorphResult repairHoles(LinearRing shellRing, List<Coordinate[]> rings, List<Coordinate> centres,
-            double g) {
+    private MorphResult repairHoles(LinearRing shellRing, Coordinate[][] rings, Coordinate[] centres, double g) {
         Polygon shellOnly = factory.createPolygon(shellRing);
         List<LinearRing> kept = new ArrayList<>();
         boolean dropped = false;
-        for (int i = 0; i < rings.size(); i++) {
-            Coordinate[] ring = rings.get(i);
+        for (int i = 0; i < rings.length; i++) {
+            Coordinate[] ring = rings[i];
             LinearRing fitted = null;
             if (ring != null) {
                 if (fits(shellRing, kept, ring)) {
                     fitted = factory.createLinearRing(ring);
                 } else {
-                    fitted = shrinkToFit(shellRing, shellOnly, kept, ring, centres.get(i));
+                    fitted = shrinkToFit(shellRing, shellOnly, kept, ring, centres[i]);
                 }
             }
             if (fitted == null) {
@@ -223,12 +250,20 @@ public final class TafbmPlan implements MorphPlan {
         return IsValidOp.isValid(factory.createPolygon(shellRing, all.toArray(new LinearRing[0])));
     }
 
-    private Polygon polygon(LinearRing shellRing, List<Coordinate[]> rings) {
-        LinearRing[] holes = new LinearRing[rings.size()];
+    private Polygon polygon(LinearRing shellRing, Coordinate[][] rings) {
+        LinearRing[] holes = new LinearRing[rings.length];
         for (int i = 0; i < holes.length; i++) {
-            holes[i] = factory.createLinearRing(rings.get(i));
+            holes[i] = factory.createLinearRing(rings[i]);
         }
         return factory.createPolygon(shellRing, holes);
+    }
+
+    private static Coordinate[] copy(Coordinate[] c) {
+        Coordinate[] r = new Coordinate[c.length];
+        for (int i = 0; i < c.length; i++) {
+            r[i] = c[i].copy();
+        }
+        return r;
     }
 
     private static Coordinate[] reversed(Coordinate[] c) {
@@ -269,8 +304,10 @@ public final class TafbmPlan implements MorphPlan {
             return largest == null ? null : largest.getInteriorPoint().getCoordinate();
         }
 
+        /** The hole at g, or null where it has all but vanished (below 1e-9 of its own size). */
         Coordinate[] at(double g) {
-            return scale(ring, centre, ofA ? g : 1 - g);
+            double f = ofA ? g : 1 - g;
+            return f < 1e-9 ? null : scale(ring, centre, f);
         }
 
         static Coordinate[] scale(Coordinate[] ring, Coordinate c, double f) {

@@ -69,6 +69,9 @@ public final class TurningFunction {
             throw new IllegalArgumentException("A turning function needs at least 3 distinct, non-collinear vertices,"
                     + " got " + openCcw.length + (openCcw.length >= 3 ? " on one line" : ""));
         }
+        if (!(Rings.signedArea(openCcw) > 0)) {
+            throw new IllegalArgumentException("The vertices must run counter-clockwise (Rings.cleanCcw orients them)");
+        }
         Coordinate[] copy = new Coordinate[openCcw.length];
         for (int i = 0; i < copy.length; i++) {
             copy[i] = new Coordinate(openCcw[i].x, openCcw[i].y);
@@ -79,6 +82,9 @@ public final class TurningFunction {
     /** The same ring read from vertex k on. */
     public TurningFunction startingAt(int k) {
         int n = vertices.length;
+        if (k < 0 || k >= n) {
+            throw new IllegalArgumentException("Start vertex must be in [0, " + n + "), not " + k);
+        }
         Coordinate[] v = new Coordinate[n];
         for (int i = 0; i < n; i++) {
             v[i] = vertices[(i + k) % n];

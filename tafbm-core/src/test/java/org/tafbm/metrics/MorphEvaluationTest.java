@@ -222,4 +222,27 @@ class MorphEvaluationTest {
             }
         };
     }
+
+    /**
+     * Issue 3's must-holds, on all 574 NLS pairs and the paper's g values, measured by the same code for both
+     * methods: TAFBM's a_degree rises and b_degree falls strictly with g (the shape of the paper's Table 2), and
+     * TAFBM keeps right angles where linear vertex interpolation does not.
+     */
+    @Test
+    void tafbmHasTable2sShapeAndKeepsRightAnglesWhereLinearDoesNot() {
+        List<PairsCsv.Row> rows = PairsCsv.readResource(MorphEvaluationTest.class, "/nls-helsinki/pairs-50k.csv");
+        Result tafbm = MorphEvaluation.of(new org.tafbm.morph.TafbmMorpher()).evaluateRows(rows);
+        assertThat(tafbm.failures()).isEmpty();
+        List<Row> t = tafbm.rows();
+        for (int k = 1; k < t.size(); k++) {
+            assertThat(t.get(k).aDegree()).as("a_degree at g=" + t.get(k).g()).isGreaterThan(t.get(k - 1).aDegree());
+            assertThat(t.get(k).bDegree()).as("b_degree at g=" + t.get(k).g()).isLessThan(t.get(k - 1).bDegree());
+        }
+        for (int k = 0; k < t.size(); k++) {
+            assertThat(t.get(k).rectilinearPairs()).isEqualTo(174);
+            assertThat(t.get(k).rectilinearKept()).as("tafbm at g=" + t.get(k).g()).isEqualTo(1.0);
+            assertThat(t.get(k).valid()).isEqualTo(1.0);
+            assertThat(linear.rows().get(k).rectilinearKept()).as("linear at g=" + t.get(k).g()).isLessThan(0.1);
+        }
+    }
 }

@@ -99,6 +99,7 @@ class AwkwardInputTest {
         for (int k = 0; k <= 50; k++) {
             MorphResult r = plan.evaluate(k / 50.0);
             assertThat(IsValidOp.isValid(r.geometry())).as(name + " at g=" + k / 50.0 + ": " + r).isTrue();
+            assertThat(r.isFallback()).as(name + " at g=" + k / 50.0 + ": " + r).isFalse();
         }
         assertThat(Shapes.sameShape(plan.at(0), (Polygon) b, 0)).isTrue();
         Polygon pa = a instanceof Polygon p ? p : (Polygon) a.getGeometryN(0);

@@ -181,6 +181,49 @@ class TafbmMorpherTest {
         }
     }
 
+    /**
+     * Regression, from the code review of RingPlan: a side that vanishes near g = 0 right after a collinear piece
+     * took the corner at its end with it, leaving a diagonal with status ok.
+     */
+    @Test
+    void aVanishingSideKeepsTheCornerAtItsEnd() {
+        Polygon a = Shapes.polygon("POLYGON ((0 0, 4 0, 4 -1, 6 -1, 6 0, 10 0, 10 10, 0 10, 0 0))");
+        Polygon b = Shapes.polygon("POLYGON ((0 0, 4 -1.3, 5.9999997 -1.3, 10 0, 10 10, 0 10, 0 0))");
+        MorphPlan plan = new TafbmMorpher(TafbmOptions.defaults().withAngleTolerance(10).withMatchRadius(0.1))
+                .plan(a, b);
+        for (double g : new double[] {1e-7, 0.01, 0.1}) {
+            MorphResult r = plan.evaluate(g);
+            assertThat(r.isFallback()).isFalse();
+            boolean corner = false;
+            for (Coordinate c : r.geometry().getCoordinates()) {
+                corner |= Math.abs(c.x - 6) < 0.01 && c.y < -1.1;
+            }
+            assertThat(corner).as("g=" + g + " " + r.geometry()).isTrue();
+        }
+    }
+
+    /**
+     * Regression, from the code review of SideMatcher: where several b vertices fell on one a vertex the last of
+     * them kept it, whatever its distance; a 2 m bump of b then grew 4 m wide.
+     */
+    @Test
+    void theClosestOfSeveralBVerticesKeepsTheSplitPoint() {
+        Polygon a = Shapes.polygon("POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0))");
+        Polygon b = Shapes.polygon(
+                "POLYGON ((0 0, 4 0, 4 -1, 6 -1, 6 0, 10 0, 10 10, 6 10, 6 11, 4 11, 4 10, 0 10, 0 0))");
+        Polygon mid = morpher.plan(a, b).at(0.5);
+        double minX = Double.POSITIVE_INFINITY;
+        double maxX = Double.NEGATIVE_INFINITY;
+        for (Coordinate c : mid.getCoordinates()) {
+            if (c.y < -0.1) {
+                minX = Math.min(minX, c.x);
+                maxX = Math.max(maxX, c.x);
+            }
+        }
+        assertThat(minX).as(mid.toText()).isGreaterThan(3.9);
+        assertThat(maxX).as(mid.toText()).isLessThan(6.1);
+    }
+
     @Test
     void badInputIsAClearError() {
         Polygon ok = Shapes.polygon("POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0))");

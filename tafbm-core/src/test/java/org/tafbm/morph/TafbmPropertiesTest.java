@@ -116,6 +116,7 @@ class TafbmPropertiesTest {
             MorphPlan plan = MORPHER.plan(f.polygon(), b);
             MorphResult r = plan.evaluate(g);
             assertThat(IsValidOp.isValid(r.geometry())).as(r.status()).isTrue();
+            assertThat(r.isFallback()).as(r.toString()).isFalse(); // a fallback would pass the rest by construction
             assertThat(plan.at(1).equalsExact(f.polygon())).isTrue();
             assertThat(plan.at(0).equalsExact(b)).isTrue();
         }
@@ -129,6 +130,7 @@ class TafbmPropertiesTest {
     void rightAnglesKept(@ForAll("footprints") Footprint f, @ForAll @DoubleRange(min = 0, max = 1) double g) {
         Polygon b = minimumRectangle(f.polygon());
         MorphResult r = MORPHER.plan(f.polygon(), b).evaluate(g);
+        assertThat(r.isFallback()).as(r.toString()).isFalse();
         double ends = Math.max(Shapes.maxCornerDeviation(f.polygon(), 0), Shapes.maxCornerDeviation(b, 0));
         assertThat(ends).isLessThan(0.1);
         assertThat(Shapes.maxCornerDeviation(r.geometry(), 0)).as(r.toString()).isLessThanOrEqualTo(ends + 1e-4); // 1e-4°: rounding on millimetre sides at 6.7e6 m

@@ -70,8 +70,12 @@ class TafbmRealDataTest {
     void constructionConvergesToBothEnds() {
         for (Sweep s : SWEEPS) {
             double size = Math.sqrt(s.pair().generalized().getArea());
-            Polygon nearB = s.plan().at(1e-12);
-            Polygon nearA = s.plan().at(1 - 1e-12);
+            MorphResult rb = s.plan().evaluate(1e-12);
+            MorphResult ra = s.plan().evaluate(1 - 1e-12);
+            // a fallback would return a or b themselves: only the construction counts here
+            assertThat(rb.isFallback() || ra.isFallback()).as(s.pair().id()).isFalse();
+            Polygon nearB = rb.geometry();
+            Polygon nearA = ra.geometry();
             assertThat(DiscreteHausdorffDistance.distance(nearB, s.pair().generalized()))
                     .as(s.pair().id()).isLessThanOrEqualTo(1e-9 * size);
             assertThat(DiscreteHausdorffDistance.distance(nearA, s.pair().detailed()))
@@ -170,6 +174,23 @@ class TafbmRealDataTest {
             }
         }
         assertThat(worst).as(where).isLessThanOrEqualTo(MAX_JUMP_RATIO);
+    }
+
+    /**
+     * Courtyards do not blink: strictly between the ends every result has the same number of holes, except that a
+     * courtyard on one side only may vanish at g = 0 or 1 (the region Hausdorff distance above cannot see a hole
+     * appear or vanish, this can).
+     */
+    @Test
+    void courtyardsAreKeptThroughTheMorph() {
+        for (Sweep s : SWEEPS) {
+            int holes = s.results()[1].geometry().getNumInteriorRing();
+            assertThat(holes).isEqualTo(s.plan().matchedHoles() + s.plan().unmatchedHoles());
+            for (int k = 1; k < STEPS; k++) {
+                assertThat(s.results()[k].geometry().getNumInteriorRing()).as(s.pair().id() + " at g=" + k / 100.0)
+                        .isEqualTo(holes);
+            }
+        }
     }
 
     private static final double SPACING = 1.0;
