@@ -22,6 +22,10 @@ import java.util.Map;
  * line breaks. The WKT is returned as text: parsing it is the caller's business, so that one unparsable row
  * can be reported on its own instead of failing the file.
  *
+ * <p>A data row with fewer fields than the header reads the missing ones as empty (so a row cut short has an
+ * empty WKT, which the morph reports as unparsable for that row); fields beyond the header's are ignored. A
+ * leading byte-order mark is dropped.
+ *
  * <p>A file that cannot be read as such a table (missing column, unterminated quote) gives a
  * {@link PairsFormatException} that names the file and line.
  */
@@ -73,14 +77,10 @@ public final class PairsCsv {
         if (records.isEmpty()) {
             throw new PairsFormatException(name + ": line 1: the file is empty (a header row is needed)");
         }
-        List<String> header = records.get(0);
+        List<String> header = header(records);
         Map<String, Integer> index = new HashMap<>();
         for (int i = 0; i < header.size(); i++) {
-            String h = header.get(i).trim();
-            if (i == 0 && h.startsWith("\uFEFF")) {
-                h = h.substring(1);
-            }
-            index.putIfAbsent(h.toLowerCase(Locale.ROOT), i);
+            index.putIfAbsent(header.get(i).toLowerCase(Locale.ROOT), i);
         }
         for (String required : List.of("id", "wkt_detailed", "wkt_generalized")) {
             if (!index.containsKey(required)) {
@@ -99,7 +99,7 @@ public final class PairsCsv {
             }
             Map<String, String> cols = new java.util.LinkedHashMap<>();
             for (int i = 0; i < header.size(); i++) {
-                cols.put(header.get(i).trim(), i < rec.size() ? rec.get(i) : "");
+                cols.put(header.get(i), i < rec.size() ? rec.get(i) : "");
             }
             rows.add(new Row(lines.get(r), field(rec, idCol), field(rec, aCol), field(rec, bCol),
                     Collections.unmodifiableMap(cols)));
@@ -119,12 +119,12 @@ public final class PairsCsv {
         if (records.isEmpty()) {
             throw new PairsFormatException(name + ": line 1: the file is empty (a header row is needed)");
         }
-        List<String> header = records.get(0);
+        List<String> header = header(records);
         int[] idx = new int[columns.length];
         for (int c = 0; c < columns.length; c++) {
             idx[c] = -1;
             for (int i = 0; i < header.size(); i++) {
-                if (header.get(i).trim().replace("\uFEFF", "").equalsIgnoreCase(columns[c])) {
+                if (header.get(i).equalsIgnoreCase(columns[c])) {
                     idx[c] = i;
                     break;
                 }
@@ -146,6 +146,15 @@ public final class PairsCsv {
             out.add(row);
         }
         return out;
+    }
+
+    /** The header row's names, trimmed, without a leading byte-order mark. */
+    private static List<String> header(List<List<String>> records) {
+        List<String> h = new ArrayList<>();
+        for (String name : records.get(0)) {
+            h.add(h.isEmpty() && name.startsWith("\uFEFF") ? name.substring(1).trim() : name.trim());
+        }
+        return h;
     }
 
     private static String field(List<String> rec, int i) {
