@@ -2,7 +2,7 @@ package org.tafbm.cli;
 
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.Polygon;
-import org.tafbm.cli.match.LocalFrame;
+import org.tafbm.frame.LocalFrame;
 import org.tafbm.morph.MorphPlan;
 import org.tafbm.morph.MorphResult;
 import org.tafbm.morph.MorphStrategy;

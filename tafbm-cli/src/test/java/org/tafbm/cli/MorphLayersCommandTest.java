@@ -31,7 +31,7 @@ import org.tafbm.cli.format.Feature;
 import org.tafbm.cli.format.GeoJsonFormat;
 import org.tafbm.cli.format.GeoPackageFormat;
 import org.tafbm.cli.format.Layer;
-import org.tafbm.cli.match.LocalFrame;
+import org.tafbm.frame.LocalFrame;
 import org.tafbm.io.PairsCsv;
 import org.tafbm.morph.MorphResult;
 import org.tafbm.morph.TafbmMorpher;

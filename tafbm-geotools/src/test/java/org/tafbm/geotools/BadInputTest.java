@@ -238,4 +238,37 @@ class BadInputTest {
         }
         assertThat(pair.a().getSRID()).isZero();
     }
+
+    /** The pair in longitude/latitude degrees about (lon0, lat0), metres scaled by the cosine of the latitude. */
+    private Geometry[] inDegrees(double lon0, double lat0) {
+        Coordinate c = pair.a().getEnvelopeInternal().centre();
+        AffineTransformation t = AffineTransformation.translationInstance(-c.x, -c.y)
+                .scale(1 / (111_000 * Math.cos(Math.toRadians(lat0))), 1 / 111_000.0).translate(lon0, lat0);
+        return new Geometry[] {t.transform(pair.a()), t.transform(pair.b())};
+    }
+
+    /** No local metric frame within half a degree of a pole: drawn unmorphed and logged, never morphed in degrees. */
+    @Test
+    void aGeographicFeatureAtAPoleIsDrawnUnmorphedAndLoggedOnce() throws Exception {
+        Map<String, Geometry[]> c = new LinkedHashMap<>();
+        c.put("f.helsinki", inDegrees(24.94, 60.17));
+        c.put("f.pole", inDegrees(10.0, 89.9));
+        SimpleFeatureType type = NlsLayer.type(NlsLayer.epsg("EPSG:4326", true), Geometry.class, true);
+        MemoryDataStore store = new MemoryDataStore(type);
+        c.forEach((fid, ab) -> store.addFeature(NlsLayer.feature(type, fid, ab[0], ab[1], fid, 1.0)));
+        SimpleFeatureCollection data = store.getFeatureSource(NlsLayer.TYPE).getFeatures();
+        for (String scale : new String[] {"30000", "20000", "30000"}) {
+            Map<String, SimpleFeature> out = run(process.execute(data, "geom_50k", null, scale, 10_000.0,
+                    50_000.0, null, null, null));
+            Geometry helsinki = (Geometry) out.get("f.helsinki").getDefaultGeometry();
+            assertThat(helsinki.isValid()).isTrue();
+            assertThat(helsinki.equalsExact(c.get("f.helsinki")[0])).as("morphed").isFalse();
+            assertThat(helsinki.equalsExact(c.get("f.helsinki")[1])).as("morphed").isFalse();
+            assertThat(out.get("f.pole").getDefaultGeometry()).isSameAs(c.get("f.pole")[0]); // g >= 0.5: a
+        }
+        assertThat(logs.count("feature f.pole ")).as(logs.messages().toString()).isEqualTo(1);
+        assertThat(logs.count("f.helsinki")).as(logs.messages().toString()).isZero();
+        assertThat(logs.messages()).anyMatch(m -> m.contains("f.pole") && m.contains("no-local-frame")
+                && m.contains("away from the poles") && m.contains("detailed geometry"));
+    }
 }

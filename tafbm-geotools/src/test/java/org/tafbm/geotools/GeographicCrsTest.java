@@ -25,7 +25,7 @@ import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Envelope;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.Polygon;
-import org.tafbm.geotools.internal.LocalFrame;
+import org.tafbm.geotools.internal.FrameFactory;
 import org.tafbm.morph.TafbmMorpher;
 
 /**
@@ -115,7 +115,7 @@ class GeographicCrsTest {
     void cornerAnglesAreThoseOfTheMorphOnTheGround() throws Exception {
         Map<String, SimpleFeature> out = render(geographicStore(lonLat, false));
         assertThat(out).hasSize(NlsLayer.pairs().size());
-        LocalFrame.Factory frames = LocalFrame.Factory.forCrs(lonLat);
+        FrameFactory frames = FrameFactory.forCrs(lonLat);
         assertThat(frames.isGeographic()).isTrue();
 
         List<Double> inLocal = new ArrayList<>();

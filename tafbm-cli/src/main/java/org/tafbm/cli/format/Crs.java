@@ -10,7 +10,7 @@ import java.util.regex.Pattern;
  * The coordinate reference system of a layer, as far as the command line needs it: an identifier to carry from
  * input to output (GeoPackage {@code srs_id} and its {@code gpkg_spatial_ref_sys} row, a GeoJSON {@code crs}
  * name) and whether coordinates are longitude/latitude degrees, in which case a morph runs in a local metric
- * frame ({@link org.tafbm.cli.match.LocalFrame}). No reprojection: that needs a projection library this tool
+ * frame ({@link org.tafbm.frame.LocalFrame}). No reprojection: that needs a projection library this tool
  * does not carry.
  *
  * <p>Immutable.

@@ -28,12 +28,13 @@ import org.tafbm.morph.TafbmOptions;
  *
  * <ul>
  *   <li>0 &lt; g &lt; 1: the plan of the pair (a, b), taken from the shared {@link BoundedCache} or made by the
- *       strategy (TAFBM), evaluated at g, in the {@link LocalFrame} of the data. A fallback reported by the plan
+ *       strategy (TAFBM), evaluated at g, in the local frame of the data ({@link FrameFactory}). A fallback reported by the plan
  *       ({@link MorphResult#isFallback()} or {@link MorphPlan#fallback()}) is drawn and logged once per feature
  *       id.</li>
  *   <li>g = 1 or g = 0: a or b itself (what a plan gives there), without planning.</li>
  *   <li>A pair that cannot be morphed (a or b null, empty, not polygonal, of several parts, invalid, with
- *       non-finite coordinates, or the strategy failed on it): the best geometry available for g: a when
+ *       non-finite coordinates, geographic and centred within half a degree of a pole, where there is no local
+ *       metric frame, or the strategy failed on it): the best geometry available for g: a when
  *       g ≥ ½, b otherwise, the other one if the preferred one is not a valid polygonal geometry, and as a last
  *       resort whichever of the two is present, as it is. Logged once per feature id.</li>
  *   <li>A schema without one of the two attributes: every feature gets its available geometry; logged once per
@@ -53,7 +54,7 @@ public final class FeatureMorpher {
     private final String generalizedName;
     private final String schemaProblem;
     private final Class<?> binding;
-    private final LocalFrame.Factory frames;
+    private final FrameFactory frames;
     private final Function<TafbmOptions, MorphStrategy> strategies;
     private final String context;
     private final BoundedCache<PlanKey, PlanEntry> plans;
@@ -99,7 +100,7 @@ public final class FeatureMorpher {
             crs = crsB != null ? crsB : schema.getCoordinateReferenceSystem();
         }
         try {
-            this.frames = LocalFrame.Factory.forCrs(crs);
+            this.frames = FrameFactory.forCrs(crs);
         } catch (IllegalArgumentException e) {
             throw new ProcessException("tafbm:Morph: " + e.getMessage());
         }
@@ -132,7 +133,7 @@ public final class FeatureMorpher {
     }
 
     /** The local frame factory chosen for the data. */
-    public LocalFrame.Factory frames() {
+    public FrameFactory frames() {
         return frames;
     }
 
@@ -209,7 +210,19 @@ public final class FeatureMorpher {
     private PlanEntry plan(Geometry a, Geometry b) {
         Envelope env = new Envelope(a.getEnvelopeInternal());
         env.expandToInclude(b.getEnvelopeInternal());
-        LocalFrame frame = frames.around(env);
+        FrameFactory.Frame frame;
+        try {
+            frame = frames.around(env);
+        } catch (IllegalArgumentException e) {
+            // no local frame (a centre near a pole, or not finite): say why the input is bad if it is
+            try {
+                InputChecks.polygon(a, "detailed");
+                InputChecks.polygon(b, "generalized");
+            } catch (MorphInputException bad) {
+                return PlanEntry.failed(bad.reason(), bad.getMessage());
+            }
+            return PlanEntry.failed("no-local-frame", e.getMessage());
+        }
         TafbmOptions o = settings.options();
         if (!frame.isIdentity() && !Double.isNaN(o.matchRadius())) {
             // r is given in map units (degrees here); the plan works in metres
@@ -320,8 +333,8 @@ public final class FeatureMorpher {
     }
 
     /** A cached plan with its frame, or why the pair cannot be planned. Immutable. */
-    public record PlanEntry(MorphPlan plan, LocalFrame frame, String reason, String message) {
-        static PlanEntry ok(MorphPlan plan, LocalFrame frame) {
+    public record PlanEntry(MorphPlan plan, FrameFactory.Frame frame, String reason, String message) {
+        static PlanEntry ok(MorphPlan plan, FrameFactory.Frame frame) {
             return new PlanEntry(plan, frame, null, null);
         }
 
