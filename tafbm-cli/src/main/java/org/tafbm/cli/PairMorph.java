@@ -3,6 +3,7 @@ package org.tafbm.cli;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.Polygon;
 import org.tafbm.frame.LocalFrame;
+import org.tafbm.morph.MorphInputException;
 import org.tafbm.morph.MorphPlan;
 import org.tafbm.morph.MorphResult;
 import org.tafbm.morph.MorphStrategy;
@@ -22,7 +23,8 @@ final class PairMorph {
     }
 
     /**
-     * @throws org.tafbm.morph.MorphInputException as the strategy throws it
+     * @throws MorphInputException as the strategy throws it, or {@code no-local-frame} for geographic data within
+     *     half a degree of a pole
      */
     static PairMorph plan(MorphStrategy strategy, Geometry a, Geometry b, boolean geographic) {
         if (!geographic || a == null || a.isEmpty() || b == null) {
@@ -32,8 +34,11 @@ final class PairMorph {
         try {
             frame = LocalFrame.about(a);
         } catch (IllegalArgumentException e) {
-            // empty or polar: let the strategy report the input as it sees it
-            return new PairMorph(strategy.plan(a, b), null);
+            // non-finite or polar: bad input is reported as the strategy sees it; a valid footprint at a pole has
+            // no metric frame, and morphing its degrees would bend its angles, so it is reported, not morphed
+            strategy.plan(a, b);
+            throw new MorphInputException("no-local-frame", "The detailed footprint lies within half a degree of a"
+                    + " pole: no local metric frame to morph it in (" + e.getMessage() + ")");
         }
         return new PairMorph(strategy.plan(frame.toLocal(a), frame.toLocal(b)), frame);
     }
