@@ -47,6 +47,10 @@ public final class InputChecks {
                         "The " + role + " polygon has a non-finite coordinate (" + c.x + " " + c.y + ")");
             }
         }
+        if (p.getNumInteriorRing() == 0 && p.getExteriorRing().getNumPoints() <= Validity.SCAN_LIMIT
+                && Validity.isSimpleCcwRing(Rings.closed(Rings.cleanCcw(p.getExteriorRing()), true))) {
+            return p; // the common case, without IsValidOp's cost: a simple ring once repeated points are dropped
+        }
         TopologyValidationError err = new IsValidOp(p).getValidationError();
         if (err != null) {
             throw new MorphInputException("invalid-" + role,

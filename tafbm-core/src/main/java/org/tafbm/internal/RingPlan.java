@@ -1,7 +1,5 @@
 package org.tafbm.internal;
 
-import java.util.ArrayList;
-import java.util.List;
 import org.locationtech.jts.geom.Coordinate;
 import org.tafbm.matching.SideMatcher;
 import org.tafbm.matching.SideMatching;
@@ -55,13 +53,13 @@ public final class RingPlan {
     private final double tiny;
 
     private RingPlan(Builder k, int pin, Coordinate pinA, Coordinate pinB) {
-        int n = k.ax.size();
-        ax = toArray(k.ax);
-        ay = toArray(k.ay);
-        bx = toArray(k.bx);
-        by = toArray(k.by);
-        p = toArray(k.p);
-        q = toArray(k.q);
+        int n = k.size;
+        ax = java.util.Arrays.copyOf(k.ax, k.size);
+        ay = java.util.Arrays.copyOf(k.ay, k.size);
+        bx = java.util.Arrays.copyOf(k.bx, k.size);
+        by = java.util.Arrays.copyOf(k.by, k.size);
+        p = java.util.Arrays.copyOf(k.p, k.size);
+        q = java.util.Arrays.copyOf(k.q, k.size);
         turns = new boolean[n];
         emit = new boolean[n];
         int count = 0;
@@ -217,8 +215,8 @@ public final class RingPlan {
         for (int i = 0; i < n; i++) {
             qx[i] = x;
             qy[i] = y;
-            x += k.p.get(i) * k.bx.get(i);
-            y += k.p.get(i) * k.by.get(i);
+            x += k.p[i] * k.bx[i];
+            y += k.p[i] * k.by[i];
         }
         int pinA = choosePin(m, anchor, rule, centre, planIndexOfA, qx, qy);
         Coordinate a = m.vertexA(pinA);
@@ -360,35 +358,39 @@ public final class RingPlan {
         return out;
     }
 
-    private static double[] toArray(List<Double> list) {
-        double[] a = new double[list.size()];
-        for (int i = 0; i < a.length; i++) {
-            a[i] = list.get(i);
-        }
-        return a;
-    }
-
+    /** Growable parallel arrays of the plan's sides (no boxing: plans are made per feature). */
     private static final class Builder {
-        final List<Double> ax = new ArrayList<>();
-        final List<Double> ay = new ArrayList<>();
-        final List<Double> bx = new ArrayList<>();
-        final List<Double> by = new ArrayList<>();
-        final List<Double> p = new ArrayList<>();
-        final List<Double> q = new ArrayList<>();
+        double[] ax = new double[16];
+        double[] ay = new double[16];
+        double[] bx = new double[16];
+        double[] by = new double[16];
+        double[] p = new double[16];
+        double[] q = new double[16];
+        int size;
         int homogeneous;
         int inserted;
 
         void add(double aX, double aY, double bX, double bY, double p0, double q0) {
-            ax.add(aX);
-            ay.add(aY);
-            bx.add(bX);
-            by.add(bY);
-            p.add(p0);
-            q.add(q0);
+            if (size == ax.length) {
+                int cap = size * 2;
+                ax = java.util.Arrays.copyOf(ax, cap);
+                ay = java.util.Arrays.copyOf(ay, cap);
+                bx = java.util.Arrays.copyOf(bx, cap);
+                by = java.util.Arrays.copyOf(by, cap);
+                p = java.util.Arrays.copyOf(p, cap);
+                q = java.util.Arrays.copyOf(q, cap);
+            }
+            ax[size] = aX;
+            ay[size] = aY;
+            bx[size] = bX;
+            by[size] = bY;
+            p[size] = p0;
+            q[size] = q0;
+            size++;
         }
 
         int size() {
-            return ax.size();
+            return size;
         }
     }
 }

@@ -24,10 +24,75 @@ public final class Validity {
 
     /** Whether a closed ring is simple and has positive (counter-clockwise) area. */
     public static boolean isSimpleCcwRing(Coordinate[] r) {
-        int n = r.length - 1;
-        if (n < 3 || !(signedAreaClosed(r) > 0)) { // also false for NaN
+        return r.length >= 4 && signedAreaClosed(r) > 0 && isSimple(r); // the area test is also false for NaN
+    }
+
+    /**
+     * Whether a polygon given as a closed shell and closed holes is valid: the shell simple and counter-clockwise,
+     * each hole simple, inside the shell and outside the other holes, no two rings meeting (JTS allows rings to
+     * touch at one point; this test does not, so it may send a valid polygon to the caller's repair, never an
+     * invalid one through). Without allocation up to {@value #SCAN_LIMIT} vertices in all, JTS's {@link IsValidOp}
+     * beyond.
+     */
+    public static boolean isValidPolygon(Coordinate[] shell, Coordinate[][] holes, GeometryFactory factory) {
+        int total = shell.length;
+        for (Coordinate[] h : holes) {
+            total += h.length;
+        }
+        if (total > SCAN_LIMIT + 1 + holes.length) {
+            org.locationtech.jts.geom.LinearRing[] rings = new org.locationtech.jts.geom.LinearRing[holes.length];
+            for (int i = 0; i < holes.length; i++) {
+                rings[i] = factory.createLinearRing(holes[i]);
+            }
+            return IsValidOp.isValid(factory.createPolygon(factory.createLinearRing(shell), rings));
+        }
+        if (!isSimpleCcwRing(shell)) {
             return false;
         }
+        for (int i = 0; i < holes.length; i++) {
+            Coordinate[] h = holes[i];
+            if (h.length < 4 || !(Math.abs(signedAreaClosed(h)) > 0) || !isSimple(h) || ringsMeet(h, shell)
+                    || !org.locationtech.jts.algorithm.PointLocation.isInRing(h[0], shell)) {
+                return false;
+            }
+            for (int j = 0; j < i; j++) {
+                Coordinate[] o = holes[j];
+                if (ringsMeet(h, o) || org.locationtech.jts.algorithm.PointLocation.isInRing(h[0], o)
+                        || org.locationtech.jts.algorithm.PointLocation.isInRing(o[0], h)) {
+                    return false;
+                }
+            }
+        }
+        return true;
+    }
+
+    /** Whether any side of one closed ring touches or crosses any side of the other. */
+    private static boolean ringsMeet(Coordinate[] r, Coordinate[] s) {
+        for (int i = 0; i + 1 < r.length; i++) {
+            Coordinate p0 = r[i];
+            Coordinate p1 = r[i + 1];
+            double minx = Math.min(p0.x, p1.x);
+            double maxx = Math.max(p0.x, p1.x);
+            double miny = Math.min(p0.y, p1.y);
+            double maxy = Math.max(p0.y, p1.y);
+            for (int j = 0; j + 1 < s.length; j++) {
+                Coordinate q0 = s[j];
+                Coordinate q1 = s[j + 1];
+                if (Math.max(q0.x, q1.x) < minx || Math.min(q0.x, q1.x) > maxx
+                        || Math.max(q0.y, q1.y) < miny || Math.min(q0.y, q1.y) > maxy) {
+                    continue;
+                }
+                if (intersects(p0, p1, q0, q1)) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+
+    /** Whether a closed ring of any orientation is simple: non-adjacent sides disjoint, no side folding back. */
+    private static boolean isSimple(Coordinate[] r) {
+        int n = r.length - 1;
         for (int i = 0; i < n; i++) {
             Coordinate p0 = r[i];
             Coordinate p1 = r[i + 1];

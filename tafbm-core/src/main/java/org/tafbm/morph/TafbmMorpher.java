@@ -126,11 +126,12 @@ public final class TafbmMorpher implements MorphStrategy {
         // Matching is by distance, so it is tried in two frames: b as it is, and b moved so its centroid sits on
         // a's (a b displaced as a whole, or a pair far apart, is then matched by shape rather than by whichever
         // vertices happen to be nearest). Positions always come from the real b. Pairs that overlap try the real
-        // frame first (it wins on the NLS pairs), pairs that do not overlap the moved one.
+        // frame first (it wins on the NLS pairs), pairs whose envelopes do not overlap the moved one.
         Coordinate cb = b.getCentroid().getCoordinate();
         Coordinate moved = new Coordinate(centre.x - cb.x, centre.y - cb.y);
         Coordinate none = new Coordinate(0, 0);
-        Coordinate[] frames = a.intersects(b) ? new Coordinate[] {none, moved} : new Coordinate[] {moved, none};
+        Coordinate[] frames = a.getEnvelopeInternal().intersects(b.getEnvelopeInternal())
+                ? new Coordinate[] {none, moved} : new Coordinate[] {moved, none};
         RingPlan shell = null;
         double used = radius;
         Coordinate shift = frames[0];

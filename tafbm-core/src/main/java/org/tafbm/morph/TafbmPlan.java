@@ -135,7 +135,7 @@ public final class TafbmPlan implements MorphPlan {
         boolean broken = false;
         for (int i = 0; i < matchedHoles.length; i++) {
             Coordinate[] c = matchedHoles[i].plan().at(g);
-            if (c == null || !Validity.isSimpleCcwRing(c)) {
+            if (c == null || !Validity.isSimpleShell(c, factory)) {
                 broken = true; // the nearer end's hole stands in, and the repair shrinks it to fit
                 rings[i] = copy(g >= 0.5 ? matchedHoles[i].ofA() : matchedHoles[i].ofB()); // results own their points
             } else {
@@ -170,11 +170,8 @@ public final class TafbmPlan implements MorphPlan {
 
     private MorphResult finish(LinearRing shellRing, Coordinate[][] rings, Coordinate[] centres, boolean broken,
             double g) {
-        if (!broken) {
-            Polygon p = polygon(shellRing, rings);
-            if (IsValidOp.isValid(p)) {
-                return MorphResult.ok(p, g);
-            }
+        if (!broken && Validity.isValidPolygon(shellRing.getCoordinates(), rings, factory)) {
+            return MorphResult.ok(polygon(shellRing, rings), g);
         }
         return repairHoles(shellRing, rings, centres, g);
     }
