@@ -100,9 +100,14 @@ public final class Validity {
                 return false;
             }
             Coordinate p2 = r[i + 2 <= n ? i + 2 : 1];
-            // adjacent sides fold back onto each other: collinear and opposite
-            if (Orientation.index(p0, p1, p2) == Orientation.COLLINEAR
-                    && (p1.x - p0.x) * (p2.x - p1.x) + (p1.y - p0.y) * (p2.y - p1.y) < 0) {
+            // adjacent sides fold back onto each other: collinear and opposite. Only a turn of nearly 180° needs
+            // the robust predicate; the plain cross product settles every other corner
+            double ux = p1.x - p0.x;
+            double uy = p1.y - p0.y;
+            double vx = p2.x - p1.x;
+            double vy = p2.y - p1.y;
+            if (ux * vx + uy * vy < 0 && Math.abs(ux * vy - uy * vx) <= 1e-9 * (Math.abs(ux) + Math.abs(uy))
+                    * (Math.abs(vx) + Math.abs(vy)) && Orientation.index(p0, p1, p2) == Orientation.COLLINEAR) {
                 return false;
             }
             double minx = Math.min(p0.x, p1.x);
