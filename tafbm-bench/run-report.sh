@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Full mode, about 11 minutes on 2 cores. Runs, each with -prof gc (bytes allocated per operation):
-#   1. MorphBenchmark and TransformationBenchmark, -f 1 -wi 5 -i 5 -w 2s -r 2s (plan: 1,000 / 10,000 / 100,000
+# Full mode, about 12-13 minutes on 2 cores. Runs, each with -prof gc (bytes allocated per operation):
+#   1. MorphBenchmark and TransformationBenchmark, -f 1 -wi 8 -i 5 -w 2s -r 2s (plan: 1,000 / 10,000 / 100,000
 #      pairs; at, copyFloor, linearAt, simplify: 1,000 / 10,000 pairs; one 1,000-feature layer);
 #   2. ScalingBenchmark, -f 1 -wi 5 -i 5 -w 1s -r 1s (10 / 100 / 1,000 / 10,000 vertices × rectangle / coarse);
 #   3. BreakdownBenchmark (diagnostic), same settings as 2;
@@ -21,7 +21,7 @@ if [[ ! -f "$JAR" ]]; then
 fi
 
 if [[ -z "${REPORT_ONLY:-}" ]]; then
-  MAIN_OPTS=${MAIN_OPTS:--f 1 -wi 5 -i 5 -w 2s -r 2s}
+  MAIN_OPTS=${MAIN_OPTS:--f 1 -wi 8 -i 5 -w 2s -r 2s}
   SCALING_OPTS=${SCALING_OPTS:--f 1 -wi 5 -i 5 -w 1s -r 1s}
   MAIN_REGEX='org\.tafbm\.bench\.(MorphBenchmark|TransformationBenchmark)\.'
   STACK_OPTS="-f 1 -wi 3 -i 2 -w 2s -r 2s -p pairs=1000"
