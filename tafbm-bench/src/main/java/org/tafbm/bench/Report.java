@@ -664,7 +664,8 @@ public final class Report {
             line("## Evidence: stack profile");
             line();
             line("JMH `-prof stack` (a separate short run, see `" + stack + "`): where the benchmark threads were "
-                    + "sampled.");
+                    + "sampled. Samples with no Java frames (JIT compiler and GC threads) show as `<stack is empty, "
+                    + "everything is filtered?>`; the TIMED_WAITING Cleaner thread is the JVM's.");
             line();
             for (String block : stackBlocks(Files.readAllLines(stack, StandardCharsets.UTF_8))) {
                 line("```");
