@@ -4,8 +4,8 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
 import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.GeometryFactory;
 import org.locationtech.jts.geom.Polygon;
-import org.locationtech.jts.operation.valid.IsValidOp;
 import org.openjdk.jmh.annotations.Benchmark;
 import org.openjdk.jmh.annotations.BenchmarkMode;
 import org.openjdk.jmh.annotations.Fork;
@@ -26,18 +26,20 @@ import org.tafbm.morph.TafbmMorpher;
 /**
  * Diagnostic, not a target: where {@link MorphBenchmark#at}'s time goes on the 1,000-pair set, split by what
  * TafbmPlan.evaluate does (read in its source): every regular result's shell is checked with the internal
- * O(n²) ring scan ({@link Validity#isSimpleCcwRing}, used for rings of up to 256 vertices, so for every NLS
- * pair), and a result with holes is checked again as a whole with JTS {@link IsValidOp}.
+ * allocation-free O(n²) ring scan ({@link Validity#isSimpleCcwRing}, rings of up to 256 vertices, so every NLS
+ * shell); a result with holes is checked as a whole with {@link Validity#isValidPolygon} (the same kind of scan
+ * over all its rings); where that fails, the hole repair fits each hole with JTS {@code IsValidOp} (bisection on a
+ * shrink factor) and the result is reported as a fallback.
  *
  * <ul>
- *   <li>{@link #at}: TAFBM at g over the pairs without holes ({@code noHoles}) or with a hole in a or b
- *       ({@code holes}).</li>
- *   <li>{@link #shellCheck}: the ring scan alone, on the shells of the morphs of the {@code noHoles} pairs
- *       over the sweep (precomputed).</li>
- *   <li>{@link #polygonCheck}: IsValidOp alone on the morphs of the {@code holes} pairs over the sweep
+ *   <li>{@link #at}: TAFBM at g over the evaluations (pair, g of the sweep) of one subset: {@code noHoles}
+ *       (neither a nor b has a hole), {@code holesRegular} (a hole in a or b, regular result) and
+ *       {@code holesFallback} (a hole in a or b, a hole-repair fallback), in g-major order.</li>
+ *   <li>{@link #shellCheck}: the ring scan alone, on the shells of the {@code noHoles} results (precomputed).</li>
+ *   <li>{@link #polygonCheck}: {@code Validity.isValidPolygon} alone on the {@code holesRegular} results
  *       (precomputed).</li>
  * </ul>
- * Uses {@code org.tafbm.internal.Validity}, which is not API, only to time it. Scores are ns per footprint.
+ * Uses {@code org.tafbm.internal.Validity}, which is not API, only to time it. Scores are ns per evaluation.
  */
 @BenchmarkMode(Mode.AverageTime)
 @OutputTimeUnit(TimeUnit.NANOSECONDS)
@@ -46,89 +48,122 @@ import org.tafbm.morph.TafbmMorpher;
 @Fork(value = 1, jvmArgsAppend = {"-Xms1g", "-Xmx1g"})
 public class BreakdownBenchmark {
     static final int PAIRS = 1000;
+    static final List<String> SUBSETS = List.of("noHoles", "holesRegular", "holesFallback");
+
+    /** The evaluations of one subset: plan i at g[i]. */
+    record Items(MorphPlan[] plans, double[] g) {
+        int size() {
+            return g.length;
+        }
+    }
 
     static boolean hasHoles(NlsPairs.Pair p) {
         return p.detailed().getNumInteriorRing() > 0 || p.generalized().getNumInteriorRing() > 0;
     }
 
-    static List<MorphPlan> plans(boolean holes) {
-        List<MorphPlan> out = new ArrayList<>();
+    /** The evaluations of the 1,000-pair set over the sweep that belong to the subset, g-major. */
+    static Items items(String subset) {
+        if (!SUBSETS.contains(subset)) {
+            throw new IllegalArgumentException("subset must be one of " + SUBSETS + ", not " + subset);
+        }
+        boolean holes = !subset.equals("noHoles");
+        List<MorphPlan> plans = new ArrayList<>();
         for (NlsPairs.Pair p : NlsPairs.tiled(PAIRS)) {
             if (hasHoles(p) == holes) {
-                out.add(new TafbmMorpher().plan(p.detailed(), p.generalized()));
+                plans.add(new TafbmMorpher().plan(p.detailed(), p.generalized()));
             }
         }
-        return out;
+        List<MorphPlan> outPlans = new ArrayList<>();
+        List<Double> outG = new ArrayList<>();
+        for (double g : MorphBenchmark.SWEEP) {
+            for (MorphPlan p : plans) {
+                boolean fallback = p.evaluate(g).isFallback();
+                if (!holes || fallback == subset.equals("holesFallback")) {
+                    outPlans.add(p);
+                    outG.add(g);
+                }
+            }
+        }
+        double[] g = new double[outG.size()];
+        for (int i = 0; i < g.length; i++) {
+            g[i] = outG.get(i);
+        }
+        return new Items(outPlans.toArray(new MorphPlan[0]), g);
     }
 
-    /** Prepared plans of one subset. */
+    /** The evaluations of one subset. */
     @State(Scope.Thread)
     public static class Subset extends MorphBenchmark.Cursor {
-        @Param({"noHoles", "holes"})
+        @Param({"noHoles", "holesRegular", "holesFallback"})
         public String subset;
 
-        MorphPlan[] plans;
+        Items items;
 
         @Setup(Level.Trial)
         public void setUp() {
-            plans = plans(switch (subset) {
-                case "noHoles" -> false;
-                case "holes" -> true;
-                default -> throw new IllegalArgumentException("subset must be noHoles or holes, not " + subset);
-            }).toArray(new MorphPlan[0]);
+            items = items(subset);
+            if (items.size() == 0) {
+                throw new IllegalStateException("subset " + subset + " is empty on this data");
+            }
         }
     }
 
-    /** Shell rings of the regular morphs of the pairs without holes, at every g of the sweep. */
+    /** Shell rings of the noHoles results. */
     @State(Scope.Thread)
     public static class Shells extends MorphBenchmark.Cursor {
         Coordinate[][] rings;
 
         @Setup(Level.Trial)
         public void setUp() {
-            List<Coordinate[]> out = new ArrayList<>();
-            for (MorphPlan p : plans(false)) {
-                for (double g : MorphBenchmark.SWEEP) {
-                    Polygon r = p.at(g);
-                    out.add(r.getExteriorRing().getCoordinates());
-                }
+            Items it = items("noHoles");
+            rings = new Coordinate[it.size()][];
+            for (int i = 0; i < rings.length; i++) {
+                rings[i] = it.plans()[i].at(it.g()[i]).getExteriorRing().getCoordinates();
             }
-            rings = out.toArray(new Coordinate[0][]);
         }
     }
 
-    /** The morphs of the pairs with holes, at every g of the sweep. */
+    /** Shells and holes of the holesRegular results. */
     @State(Scope.Thread)
     public static class Holed extends MorphBenchmark.Cursor {
-        Polygon[] results;
+        Coordinate[][] shells;
+        Coordinate[][][] holes;
+        GeometryFactory factory;
 
         @Setup(Level.Trial)
         public void setUp() {
-            List<Polygon> out = new ArrayList<>();
-            for (MorphPlan p : plans(true)) {
-                for (double g : MorphBenchmark.SWEEP) {
-                    out.add(p.at(g));
+            Items it = items("holesRegular");
+            shells = new Coordinate[it.size()][];
+            holes = new Coordinate[it.size()][][];
+            for (int i = 0; i < shells.length; i++) {
+                Polygon r = it.plans()[i].at(it.g()[i]);
+                factory = r.getFactory();
+                shells[i] = r.getExteriorRing().getCoordinates();
+                holes[i] = new Coordinate[r.getNumInteriorRing()][];
+                for (int k = 0; k < holes[i].length; k++) {
+                    holes[i][k] = r.getInteriorRingN(k).getCoordinates();
                 }
             }
-            results = out.toArray(new Polygon[0]);
         }
     }
 
-    /** TAFBM at g over one subset. Score: ns per footprint. */
+    /** TAFBM at g over one subset. Score: ns per evaluation. */
     @Benchmark
     public Polygon at(Subset s) {
-        return s.plans[s.nextItem(s.plans.length)].at(s.nextG());
+        int i = s.nextItem(s.items.size());
+        return s.items.plans()[i].at(s.items.g()[i]);
     }
 
-    /** The shell ring scan alone. Score: ns per footprint. */
+    /** The shell ring scan alone. Score: ns per evaluation. */
     @Benchmark
     public boolean shellCheck(Shells s) {
         return Validity.isSimpleCcwRing(s.rings[s.nextItem(s.rings.length)]);
     }
 
-    /** IsValidOp alone on a morph with holes. Score: ns per footprint. */
+    /** The polygon scan alone on a regular result with holes. Score: ns per evaluation. */
     @Benchmark
     public boolean polygonCheck(Holed s) {
-        return IsValidOp.isValid(s.results[s.nextItem(s.results.length)]);
+        int i = s.nextItem(s.shells.length);
+        return Validity.isValidPolygon(s.shells[i], s.holes[i], s.factory);
     }
 }

@@ -683,33 +683,43 @@ public final class Report {
         }
         line("## Evidence: where at's time goes (BreakdownBenchmark, diagnostic)");
         line();
-        line("TafbmPlan.evaluate checks every regular result: the shell with the internal O(n²) ring scan "
-                + "(`Validity.isSimpleCcwRing`, rings up to 256 vertices, so every NLS shell), and a result with "
-                + "holes once more as a whole with JTS `IsValidOp`. Here `at` is split by subset of the 1,000 pairs "
-                + "and the two checks are timed alone on precomputed morphs of the same pairs over the sweep.");
+        line("TafbmPlan.evaluate checks every regular result: the shell with the internal allocation-free O(n²) "
+                + "ring scan (`Validity.isSimpleCcwRing`, rings up to 256 vertices, so every NLS shell), a result "
+                + "with holes as a whole with `Validity.isValidPolygon` (the same kind of scan over all rings); "
+                + "where that fails, the hole repair fits each hole with JTS `IsValidOp` (bisection on a shrink "
+                + "factor) and reports a fallback. Here the evaluations of the 1,000 pairs over the sweep are split "
+                + "into three subsets and each is timed alone; the two checks are timed alone on precomputed "
+                + "results.");
         line();
-        line("| benchmark | subset | ns per footprint | B allocated |");
-        line("|---|---|---:|---:|");
-        for (String sub : paramValues(bd + "at", "subset")) {
-            find(bd + "at", "subset", sub).ifPresent(r -> line("| `at` | " + sub + " | " + fmt(r.score()) + " ± "
-                    + fmt(r.error()) + " | " + alloc(r) + " |"));
+        line("| benchmark | subset | evaluations in the sweep | ns per evaluation | share of at's time | B allocated |");
+        line("|---|---|---:|---:|---:|---:|");
+        Map<String, Integer> counts = new LinkedHashMap<>();
+        double total = 0;
+        for (String sub : BreakdownBenchmark.SUBSETS) {
+            counts.put(sub, BreakdownBenchmark.items(sub).size());
+            Optional<Result> r = find(bd + "at", "subset", sub);
+            if (r.isPresent()) {
+                total += counts.get(sub) * r.get().score();
+            }
         }
-        find(bd + "shellCheck").ifPresent(r -> line("| `shellCheck` (ring scan) | noHoles | " + fmt(r.score())
-                + " ± " + fmt(r.error()) + " | " + alloc(r) + " |"));
-        find(bd + "polygonCheck").ifPresent(r -> line("| `polygonCheck` (IsValidOp) | holes | " + fmt(r.score())
-                + " ± " + fmt(r.error()) + " | " + alloc(r) + " |"));
+        for (String sub : BreakdownBenchmark.SUBSETS) {
+            double sum = total;
+            find(bd + "at", "subset", sub).ifPresent(r -> line("| `at` | " + sub + " | " + big(counts.get(sub))
+                    + " | " + fmt(r.score()) + " ± " + fmt(r.error()) + " | "
+                    + fmt(100 * counts.get(sub) * r.score() / sum) + "% | " + alloc(r) + " |"));
+        }
+        find(bd + "shellCheck").ifPresent(r -> line("| `shellCheck` (ring scan alone) | noHoles | "
+                + big(counts.get("noHoles")) + " | " + fmt(r.score()) + " ± " + fmt(r.error()) + " | | " + alloc(r)
+                + " |"));
+        find(bd + "polygonCheck").ifPresent(r -> line("| `polygonCheck` (polygon scan alone) | holesRegular | "
+                + big(counts.get("holesRegular")) + " | " + fmt(r.score()) + " ± " + fmt(r.error()) + " | | "
+                + alloc(r) + " |"));
         line();
-        List<NlsPairs.Pair> set = Arrays.asList(NlsPairs.tiled(BreakdownBenchmark.PAIRS));
-        long holed = set.stream().filter(BreakdownBenchmark::hasHoles).count();
-        line("Of the " + big(set.size()) + " pairs, " + holed + " have a hole in a or b ("
-                + fmt(100.0 * holed / set.size()) + "%).");
-        Optional<Result> no = find(bd + "at", "subset", "noHoles");
-        Optional<Result> yes = find(bd + "at", "subset", "holes");
-        if (no.isPresent() && yes.isPresent()) {
-            double share = holed * yes.get().score() / (holed * yes.get().score()
-                    + (set.size() - holed) * no.get().score());
-            line("Weighted by count, the pairs with holes take " + fmt(100 * share) + "% of `at`'s time.");
-        }
+        long holed = Arrays.stream(NlsPairs.tiled(BreakdownBenchmark.PAIRS)).filter(BreakdownBenchmark::hasHoles)
+                .count();
+        line("Of the " + big(BreakdownBenchmark.PAIRS) + " pairs, " + holed + " have a hole in a or b. The weighted "
+                + "mean over the three subsets is " + fmt(total / counts.values().stream().mapToInt(i -> i).sum())
+                + " ns per evaluation (compare `MorphBenchmark.at`).");
         line();
     }
 
@@ -726,7 +736,10 @@ public final class Report {
                 continue;
             }
             if (cur != null) {
-                if (l.startsWith("# ") || l.startsWith("Secondary result \"") || l.startsWith("Result \"")) {
+                if (l.startsWith("....[Thread state: ") && !l.contains("RUNNABLE")) {
+                    blocks.add(cur.toString()); // the benchmark runs in RUNNABLE; the rest are JVM threads
+                    cur = null;
+                } else if (l.startsWith("# ") || l.startsWith("Secondary result \"") || l.startsWith("Result \"")) {
                     blocks.add(cur.toString());
                     cur = null;
                 } else {
