@@ -245,18 +245,18 @@ public final class Report {
         settings();
         data();
         targets();
-        morphTables();
-        scaleSeries();
-        scaling();
-        transformation();
-        evidence(stack);
-        breakdown();
         if (notes != null && Files.exists(notes)) {
             line("## Analysis");
             line();
             line(Files.readString(notes, StandardCharsets.UTF_8).strip());
             line();
         }
+        morphTables();
+        scaleSeries();
+        scaling();
+        transformation();
+        evidence(stack);
+        breakdown();
         return out.toString();
     }
 
@@ -281,7 +281,8 @@ public final class Report {
         line("Results: `tafbm-bench/results/jmh-result.json` (JMH JSON), `jmh-log.txt` (JMH's log of the same run), "
                 + "`stack-profile.txt` (the `-prof stack` run). Benchmarks: `MorphBenchmark` (plan, at, copyFloor, "
                 + "linearAt, simplify), `ScalingBenchmark` (plan, at), `TransformationBenchmark` (morphWarm, "
-                + "morphCold, plainIteration).");
+                + "morphCold, plainIteration), and the diagnostic `BreakdownBenchmark` (at by subset, the validity "
+                + "checks alone).");
         line();
     }
 
@@ -340,16 +341,18 @@ public final class Report {
         int[] va = new int[pairs.size()];
         int[] vb = new int[pairs.size()];
         int holes = 0;
+        int holesB = 0;
         for (int i = 0; i < pairs.size(); i++) {
             va[i] = pairs.get(i).detailed().getNumPoints() - 1 - pairs.get(i).detailed().getNumInteriorRing();
             vb[i] = pairs.get(i).generalized().getNumPoints() - 1 - pairs.get(i).generalized().getNumInteriorRing();
             holes += pairs.get(i).detailed().getNumInteriorRing();
+            holesB += pairs.get(i).generalized().getNumInteriorRing();
         }
         line("- NLS Helsinki 1:50k pairs (`data/nls-helsinki/pairs-50k.csv`, inside the jar as `"
                 + NlsPairs.RESOURCE + "`): " + pairs.size() + " pairs; vertices of a: mean "
                 + fmt(mean(va)) + ", median " + median(va) + ", max " + Arrays.stream(va).max().orElse(0)
                 + "; of b: mean " + fmt(mean(vb)) + ", max " + Arrays.stream(vb).max().orElse(0) + "; " + holes
-                + " holes in a.");
+                + " holes in a, " + holesB + " in b.");
         line("- Scale series (`NlsPairs.tiled`): the first n pairs of the set repeated as copies translated on a "
                 + "grid (cells = the set's envelope + 100 m), so they never overlap; n = 1,000 is the 574 pairs "
                 + "plus the first 426 again.");
@@ -413,7 +416,8 @@ public final class Report {
                 + fallbacks + " fallbacks (" + fmt(100.0 * fallbacks / Math.max(1, evals)) + "%" + (reasons.isEmpty()
                         ? "" : ": " + reasons) + "), mean " + fmt((double) vertices / Math.max(1, evals))
                 + " vertices per result" + (failed > 0 ? ", " + failed + " pairs not planned (input rejected)" : "")
-                + ". A fallback returns a copy of the nearer end, which is cheaper than a regular result.");
+                + ". An invalid-intermediate fallback returns a copy of the nearer end (cheaper than a regular "
+                + "result); hole-shrunk and hole-dropped run the hole repair (far dearer: see the breakdown).");
     }
 
     private void targets() {
@@ -546,7 +550,7 @@ public final class Report {
             Result r = find(MORPH + "plan", "pairs", n).get();
             Value rel = Value.of(r).over(Value.of(base));
             Optional<Result> at = find(MORPH + "at", "pairs", n);
-            String atCell = at.map(x -> fmt(x.score()) + " ± " + fmt(x.error())).orElse("not run");
+            String atCell = at.map(x -> fmt(x.score()) + " ± " + fmt(x.error())).orElse("not run (plan only)");
             String atRel = at.isPresent() && atBase.isPresent()
                     ? fmtV(Value.of(at.get()).over(Value.of(atBase.get()))) : "";
             line("| " + big(Double.parseDouble(n)) + " | " + fmt(r.score()) + " ± " + fmt(r.error()) + " | "
