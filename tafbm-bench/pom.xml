@@ -35,6 +35,10 @@
     <!-- the standard JMH archetype layout: the annotation processor generates the benchmark stubs and
          META-INF/BenchmarkList at compile time; it is not needed at run time -->
     <dependency><groupId>org.openjdk.jmh</groupId><artifactId>jmh-generator-annprocess</artifactId><scope>provided</scope></dependency>
+
+    <!-- tests of the benchmark data and the report (none times anything) -->
+    <dependency><groupId>org.junit.jupiter</groupId><artifactId>junit-jupiter</artifactId><scope>test</scope></dependency>
+    <dependency><groupId>org.assertj</groupId><artifactId>assertj-core</artifactId><scope>test</scope></dependency>
   </dependencies>
 
   <build>

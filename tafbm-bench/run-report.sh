@@ -31,6 +31,10 @@ if [[ -z "${REPORT_ONLY:-}" ]]; then
   trap 'rm -rf "$tmp"' EXIT
   load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
   started="$(date -u +%Y-%m-%dT%H:%MZ)"
+  commit="$(git rev-parse --short HEAD 2>/dev/null || echo unknown)"
+  if ! git diff --quiet HEAD 2>/dev/null; then
+    commit="$commit with uncommitted changes"
+  fi
   # shellcheck disable=SC2086
   {
     java -jar "$JAR" "$MAIN_REGEX" $MAIN_OPTS -prof gc -rf json -rff "$tmp/main.json"
@@ -45,15 +49,17 @@ if [[ -z "${REPORT_ONLY:-}" ]]; then
   ended="$(date -u +%Y-%m-%dT%H:%MZ)"
   {
     echo "LOAD=1/5/15-min load averages: $load_before at the start ($started), $load_after at the end ($ended)"
+    echo "COMMIT=git commit $commit (benchmarks.jar built from it)"
     echo "COMMAND=java -jar $JAR '$MAIN_REGEX' $MAIN_OPTS -prof gc; java -jar $JAR 'org\\.tafbm\\.bench\\.(ScalingBenchmark|BreakdownBenchmark)\\.' $SCALING_OPTS -prof gc (two runs); java -jar $JAR '$STACK_REGEX' $STACK_OPTS -prof '$STACK_PROF'"
   } > "$OUT/run-info.txt"
 fi
 
 load="$(sed -n 's/^LOAD=//p' "$OUT/run-info.txt")"
 command="$(sed -n 's/^COMMAND=//p' "$OUT/run-info.txt")"
+commit="$(sed -n 's/^COMMIT=//p' "$OUT/run-info.txt")"
 notes=()
 if [[ -f "$OUT/notes.md" ]]; then
   notes=(--notes "$OUT/notes.md")
 fi
 java -cp "$JAR" org.tafbm.bench.Report --out BENCHMARKS.md --stack "$OUT/stack-profile.txt" "${notes[@]}" \
-  --load "$load" --command "$command" "$OUT/jmh-result.json"
+  --load "$load" --command "$command" --commit "$commit" "$OUT/jmh-result.json"
