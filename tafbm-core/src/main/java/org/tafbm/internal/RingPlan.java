@@ -51,6 +51,13 @@ public final class RingPlan {
     private final int insertedSides;
     /** Sides shorter than this are dropped from results: 1e-9 of a's perimeter. */
     private final double tiny;
+    /**
+     * Per output vertex, a box {minx, miny, maxx, maxy} it stays in over 0 &lt; g &lt; 1 (sampled at plan time,
+     * widened by the largest step between samples), or null for rings too large to bother; and the pairs of
+     * output sides whose boxes meet: the only pairs that can cross while every vertex is in its box.
+     */
+    private final double[] boxes;
+    private final int[] candidates;
 
     private RingPlan(Builder k, int pin, Coordinate pinA, Coordinate pinB) {
         int n = k.size;
@@ -86,6 +93,99 @@ public final class RingPlan {
         this.tiny = 1e-9 * perimeter;
         this.homogeneousSides = k.homogeneous;
         this.insertedSides = k.inserted;
+        double[] bx0 = count + 1 <= Validity.SCAN_LIMIT + 1 ? sampleBoxes() : null;
+        this.boxes = bx0;
+        this.candidates = bx0 == null ? null : candidatePairs(bx0, count);
+    }
+
+    private static final double[] SAMPLES = {1.0 / 256, 1.0 / 16, 2.0 / 16, 3.0 / 16, 4.0 / 16, 5.0 / 16, 6.0 / 16,
+        7.0 / 16, 8.0 / 16, 9.0 / 16, 10.0 / 16, 11.0 / 16, 12.0 / 16, 13.0 / 16, 14.0 / 16, 15.0 / 16, 255.0 / 256};
+
+    /** The boxes of the output vertices over the samples, or null when a sample has not the regular vertex count. */
+    private double[] sampleBoxes() {
+        int n = outCount;
+        double[] box = new double[4 * n];
+        double[] step = new double[n];
+        Coordinate[] prev = null;
+        for (double g : SAMPLES) {
+            Coordinate[] r = at(g);
+            if (r == null || r.length != n + 1) {
+                return null;
+            }
+            for (int k = 0; k < n; k++) {
+                Coordinate c = r[k];
+                if (prev == null) {
+                    box[4 * k] = c.x;
+                    box[4 * k + 1] = c.y;
+                    box[4 * k + 2] = c.x;
+                    box[4 * k + 3] = c.y;
+                } else {
+                    box[4 * k] = Math.min(box[4 * k], c.x);
+                    box[4 * k + 1] = Math.min(box[4 * k + 1], c.y);
+                    box[4 * k + 2] = Math.max(box[4 * k + 2], c.x);
+                    box[4 * k + 3] = Math.max(box[4 * k + 3], c.y);
+                    step[k] = Math.max(step[k], c.distance(prev[k]));
+                }
+            }
+            prev = r;
+        }
+        for (int k = 0; k < n; k++) {
+            double m = step[k] + tiny; // a trajectory between samples bulges by less than the step between them
+            box[4 * k] -= m;
+            box[4 * k + 1] -= m;
+            box[4 * k + 2] += m;
+            box[4 * k + 3] += m;
+        }
+        return box;
+    }
+
+    /** Non-adjacent output sides (i, j) whose end-vertex boxes overlap, flattened. */
+    private static int[] candidatePairs(double[] box, int n) {
+        int[] out = new int[16];
+        int size = 0;
+        for (int i = 0; i < n; i++) {
+            int i1 = (i + 1) % n;
+            double minx = Math.min(box[4 * i], box[4 * i1]);
+            double miny = Math.min(box[4 * i + 1], box[4 * i1 + 1]);
+            double maxx = Math.max(box[4 * i + 2], box[4 * i1 + 2]);
+            double maxy = Math.max(box[4 * i + 3], box[4 * i1 + 3]);
+            for (int j = i + 2; j < n; j++) {
+                if (i == 0 && j == n - 1) {
+                    continue;
+                }
+                int j1 = (j + 1) % n;
+                if (Math.max(box[4 * j + 2], box[4 * j1 + 2]) < minx || Math.min(box[4 * j], box[4 * j1]) > maxx
+                        || Math.max(box[4 * j + 3], box[4 * j1 + 3]) < miny
+                        || Math.min(box[4 * j + 1], box[4 * j1 + 1]) > maxy) {
+                    continue;
+                }
+                if (size + 2 > out.length) {
+                    out = java.util.Arrays.copyOf(out, out.length * 2);
+                }
+                out[size++] = i;
+                out[size++] = j;
+            }
+        }
+        return java.util.Arrays.copyOf(out, size);
+    }
+
+    /**
+     * Whether a ring this plan made (closed, counter-clockwise as built) is simple, exactly. When every vertex lies
+     * in the box it was found to stay in at plan time, a side can only meet the sides whose boxes meet its own, so
+     * only those pairs are tested (O(m) plus the few candidate pairs); otherwise, or for large rings, every pair
+     * is ({@link Validity#isSimpleShell}).
+     */
+    public boolean isSimple(Coordinate[] ring, org.locationtech.jts.geom.GeometryFactory factory) {
+        if (boxes == null || ring.length != outCount + 1) {
+            return Validity.isSimpleShell(ring, factory);
+        }
+        for (int k = 0; k < outCount; k++) {
+            Coordinate c = ring[k];
+            if (c.x < boxes[4 * k] || c.y < boxes[4 * k + 1] || c.x > boxes[4 * k + 2] || c.y > boxes[4 * k + 3]) {
+                return Validity.isSimpleShell(ring, factory);
+            }
+        }
+        return Validity.isSimpleCcwRing(ring, candidates);
     }
 
     /** Which vertex is pinned (moves straight from a to b). */

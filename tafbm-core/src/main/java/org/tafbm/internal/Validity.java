@@ -90,6 +90,50 @@ public final class Validity {
         return false;
     }
 
+    /**
+     * Whether a closed ring is counter-clockwise and simple, testing only the listed pairs of non-adjacent sides
+     * (flattened side indices: side i runs from r[i] to r[i + 1]) and every pair of adjacent sides; the caller
+     * vouches that no other pair can meet.
+     */
+    public static boolean isSimpleCcwRing(Coordinate[] r, int[] pairs) {
+        int n = r.length - 1;
+        if (n < 3 || !(signedAreaClosed(r) > 0)) {
+            return false;
+        }
+        for (int i = 0; i < n; i++) {
+            if (r[i].equals2D(r[i + 1]) || foldsBack(r[i], r[i + 1], r[i + 2 <= n ? i + 2 : 1])) {
+                return false;
+            }
+        }
+        for (int k = 0; k < pairs.length; k += 2) {
+            int i = pairs[k];
+            int j = pairs[k + 1];
+            Coordinate p0 = r[i];
+            Coordinate p1 = r[i + 1];
+            Coordinate q0 = r[j];
+            Coordinate q1 = r[j + 1];
+            if (Math.max(q0.x, q1.x) < Math.min(p0.x, p1.x) || Math.min(q0.x, q1.x) > Math.max(p0.x, p1.x)
+                    || Math.max(q0.y, q1.y) < Math.min(p0.y, p1.y) || Math.min(q0.y, q1.y) > Math.max(p0.y, p1.y)) {
+                continue;
+            }
+            if (intersects(p0, p1, q0, q1)) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /** Adjacent sides p0p1, p1p2 fold back onto each other: collinear and opposite. */
+    private static boolean foldsBack(Coordinate p0, Coordinate p1, Coordinate p2) {
+        // only a turn of nearly 180° needs the robust predicate; the plain cross product settles every other corner
+        double ux = p1.x - p0.x;
+        double uy = p1.y - p0.y;
+        double vx = p2.x - p1.x;
+        double vy = p2.y - p1.y;
+        return ux * vx + uy * vy < 0 && Math.abs(ux * vy - uy * vx) <= 1e-9 * (Math.abs(ux) + Math.abs(uy))
+                * (Math.abs(vx) + Math.abs(vy)) && Orientation.index(p0, p1, p2) == Orientation.COLLINEAR;
+    }
+
     /** Whether a closed ring of any orientation is simple: non-adjacent sides disjoint, no side folding back. */
     private static boolean isSimple(Coordinate[] r) {
         int n = r.length - 1;
@@ -100,14 +144,7 @@ public final class Validity {
                 return false;
             }
             Coordinate p2 = r[i + 2 <= n ? i + 2 : 1];
-            // adjacent sides fold back onto each other: collinear and opposite. Only a turn of nearly 180° needs
-            // the robust predicate; the plain cross product settles every other corner
-            double ux = p1.x - p0.x;
-            double uy = p1.y - p0.y;
-            double vx = p2.x - p1.x;
-            double vy = p2.y - p1.y;
-            if (ux * vx + uy * vy < 0 && Math.abs(ux * vy - uy * vx) <= 1e-9 * (Math.abs(ux) + Math.abs(uy))
-                    * (Math.abs(vx) + Math.abs(vy)) && Orientation.index(p0, p1, p2) == Orientation.COLLINEAR) {
+            if (foldsBack(p0, p1, p2)) {
                 return false;
             }
             double minx = Math.min(p0.x, p1.x);

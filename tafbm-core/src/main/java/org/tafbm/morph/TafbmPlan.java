@@ -123,7 +123,7 @@ public final class TafbmPlan implements MorphPlan {
             return MorphResult.ok((Polygon) b.copy(), g);
         }
         Coordinate[] outer = shell.at(g);
-        if (outer == null || !Validity.isSimpleShell(outer, factory)) {
+        if (outer == null || !shell.isSimple(outer, factory)) {
             return MorphResult.fallback((Polygon) (g >= 0.5 ? a : b).copy(), g, "invalid-intermediate");
         }
         LinearRing shellRing = factory.createLinearRing(outer);
@@ -135,7 +135,7 @@ public final class TafbmPlan implements MorphPlan {
         boolean broken = false;
         for (int i = 0; i < matchedHoles.length; i++) {
             Coordinate[] c = matchedHoles[i].plan().at(g);
-            if (c == null || !Validity.isSimpleShell(c, factory)) {
+            if (c == null || !matchedHoles[i].plan().isSimple(c, factory)) {
                 broken = true; // the nearer end's hole stands in, and the repair shrinks it to fit
                 rings[i] = copy(g >= 0.5 ? matchedHoles[i].ofA() : matchedHoles[i].ofB()); // results own their points
             } else {
