@@ -25,17 +25,20 @@ import org.tafbm.morph.TafbmMorpher;
 
 /**
  * Diagnostic, not a target: where {@link MorphBenchmark#at}'s time goes on the 1,000-pair set, split by what
- * TafbmPlan.evaluate does (read in its source): every regular result's shell is checked with the internal
- * allocation-free O(n²) ring scan ({@link Validity#isSimpleCcwRing}, rings of up to 256 vertices, so every NLS
- * shell); a result with holes is checked as a whole with {@link Validity#isValidPolygon} (the same kind of scan
- * over all its rings); where that fails, the hole repair fits each hole with JTS {@code IsValidOp} (bisection on a
- * shrink factor) and the result is reported as a fallback.
+ * TafbmPlan.evaluate does (read in its source): every regular result's shell is checked for simplicity
+ * ({@code RingPlan.isSimple}: only the side pairs whose plan-time vertex boxes meet, O(m) plus candidates, and the
+ * full all-pairs scan {@link Validity#isSimpleShell} whenever a vertex leaves its box); a result with holes is
+ * checked as a whole with {@link Validity#isValidPolygon} (an all-pairs scan over all its rings); where that
+ * fails, the hole repair fits each hole with JTS {@code IsValidOp} (bisection on a shrink factor) and the result
+ * is reported as a fallback.
  *
  * <ul>
  *   <li>{@link #at}: TAFBM at g over the evaluations (pair, g of the sweep) of one subset: {@code noHoles}
  *       (neither a nor b has a hole), {@code holesRegular} (a hole in a or b, regular result) and
  *       {@code holesFallback} (a hole in a or b, a hole-repair fallback), in g-major order.</li>
- *   <li>{@link #shellCheck}: the ring scan alone, on the shells of the {@code noHoles} results (precomputed).</li>
+ *   <li>{@link #shellCheck}: the full all-pairs scan ({@link Validity#isSimpleCcwRing}) alone on the shells of the
+ *       {@code noHoles} results (precomputed): what the shell check costs when the candidate pairs cannot be
+ *       used.</li>
  *   <li>{@link #polygonCheck}: {@code Validity.isValidPolygon} alone on the {@code holesRegular} results
  *       (precomputed).</li>
  * </ul>
@@ -154,7 +157,7 @@ public class BreakdownBenchmark {
         return s.items.plans()[i].at(s.items.g()[i]);
     }
 
-    /** The shell ring scan alone. Score: ns per evaluation. */
+    /** The full all-pairs ring scan alone. Score: ns per evaluation. */
     @Benchmark
     public boolean shellCheck(Shells s) {
         return Validity.isSimpleCcwRing(s.rings[s.nextItem(s.rings.length)]);

@@ -694,13 +694,14 @@ public final class Report {
         }
         line("## Evidence: where at's time goes (BreakdownBenchmark, diagnostic)");
         line();
-        line("TafbmPlan.evaluate checks every regular result: the shell with the internal allocation-free O(n²) "
-                + "ring scan (`Validity.isSimpleCcwRing`, rings up to 256 vertices, so every NLS shell), a result "
-                + "with holes as a whole with `Validity.isValidPolygon` (the same kind of scan over all rings); "
-                + "where that fails, the hole repair fits each hole with JTS `IsValidOp` (bisection on a shrink "
-                + "factor) and reports a fallback. Here the evaluations of the 1,000 pairs over the sweep are split "
-                + "into three subsets and each is timed alone; the two checks are timed alone on precomputed "
-                + "results.");
+        line("TafbmPlan.evaluate checks every regular result: the shell for simplicity (`RingPlan.isSimple`: only "
+                + "the side pairs whose plan-time vertex boxes meet, and the full all-pairs scan "
+                + "`Validity.isSimpleShell` when a vertex leaves its box), a result with holes as a whole with "
+                + "`Validity.isValidPolygon` (an all-pairs scan over all rings); where that fails, the hole repair "
+                + "fits each hole with JTS `IsValidOp` (bisection on a shrink factor) and reports a fallback. Here "
+                + "the evaluations of the 1,000 pairs over the sweep are split into three subsets and each is timed "
+                + "alone; `shellCheck` times the full all-pairs scan alone (what the shell check costs without the "
+                + "candidate pairs) and `polygonCheck` the polygon scan alone, on precomputed results.");
         line();
         line("| benchmark | subset | evaluations in the sweep | ns per evaluation | share of at's time | B allocated |");
         line("|---|---|---:|---:|---:|---:|");
@@ -719,7 +720,7 @@ public final class Report {
                     + " | " + fmt(r.score()) + " ± " + fmt(r.error()) + " | "
                     + fmt(100 * counts.get(sub) * r.score() / sum) + "% | " + alloc(r) + " |"));
         }
-        find(bd + "shellCheck").ifPresent(r -> line("| `shellCheck` (ring scan alone) | noHoles | "
+        find(bd + "shellCheck").ifPresent(r -> line("| `shellCheck` (full ring scan alone) | noHoles | "
                 + big(counts.get("noHoles")) + " | " + fmt(r.score()) + " ± " + fmt(r.error()) + " | | " + alloc(r)
                 + " |"));
         find(bd + "polygonCheck").ifPresent(r -> line("| `polygonCheck` (polygon scan alone) | holesRegular | "
