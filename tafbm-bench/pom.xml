@@ -23,9 +23,10 @@
 
     <!-- TransformationBenchmark runs the GeoTools process tafbm:Morph. GeoTools 33.1 comes only through Apache
          Sedona's Maven Central bundle (see /work/shared/docs/geotools.md); it is provided in tafbm-geotools but
-         must be on the class path here, so compile scope. benchmarks.jar is never shipped to GeoServer. -->
+         must be on the class path here. It stays in provided scope, as everywhere in the project, so no shaded jar can
+         carry it: the build copies it to target/lib and benchmarks.jar names it in its manifest Class-Path. -->
     <dependency><groupId>org.tafbm</groupId><artifactId>tafbm-geotools</artifactId></dependency>
-    <dependency><groupId>org.datasyslab</groupId><artifactId>geotools-wrapper</artifactId></dependency>
+    <dependency><groupId>org.datasyslab</groupId><artifactId>geotools-wrapper</artifactId><scope>provided</scope></dependency>
     <!-- libraries GeoTools 33.1 references that the wrapper leaves out (same versions as tafbm-geotools' tests) -->
     <dependency><groupId>com.fasterxml.jackson.core</groupId><artifactId>jackson-core</artifactId><version>2.18.2</version><scope>runtime</scope></dependency>
     <dependency><groupId>org.apache.commons</groupId><artifactId>commons-lang3</artifactId><version>3.17.0</version><scope>runtime</scope></dependency>
@@ -65,6 +66,26 @@
         </configuration>
       </plugin>
       <plugin>
+        <groupId>org.apache.maven.plugins</groupId><artifactId>maven-dependency-plugin</artifactId><version>3.8.1</version>
+        <executions>
+          <execution>
+            <id>geotools-beside-the-jar</id>
+            <phase>package</phase>
+            <goals><goal>copy</goal></goals>
+            <configuration>
+              <artifactItems>
+                <artifactItem>
+                  <groupId>org.datasyslab</groupId><artifactId>geotools-wrapper</artifactId>
+                  <version>${geotools.wrapper.version}</version>
+                </artifactItem>
+              </artifactItems>
+              <outputDirectory>${project.build.directory}/lib</outputDirectory>
+              <stripVersion>true</stripVersion>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <plugin>
         <groupId>org.apache.maven.plugins</groupId><artifactId>maven-shade-plugin</artifactId>
         <executions>
           <execution>
@@ -76,6 +97,7 @@
               <transformers>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
                   <mainClass>org.openjdk.jmh.Main</mainClass>
+                  <manifestEntries><Class-Path>lib/geotools-wrapper.jar</Class-Path></manifestEntries>
                 </transformer>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ServicesResourceTransformer"/>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.AppendingTransformer">
