@@ -47,6 +47,34 @@ public final class PairsCsv {
     private PairsCsv() {
     }
 
+    /** One CSV record (header rows included) and the 1-based line it starts on. */
+    public record Record(long line, List<String> fields) {
+        /** Field i, or "" past the end of a short record. */
+        public String field(int i) {
+            return i < fields.size() ? fields.get(i) : "";
+        }
+    }
+
+    /**
+     * Every record of an RFC 4180 table, the header first, blank lines left out: the reader underneath
+     * {@link #read(Reader, String)}, for other tables (the CLI's layers).
+     *
+     * @throws PairsFormatException for a quoted field that is not closed, naming the line its record starts on
+     */
+    public static List<Record> records(Reader reader, String name) throws IOException {
+        List<List<String>> recs = new ArrayList<>();
+        List<Long> lines = new ArrayList<>();
+        parse(new BufferedReader(reader), name, recs, lines);
+        List<Record> out = new ArrayList<>(recs.size());
+        for (int i = 0; i < recs.size(); i++) {
+            List<String> r = recs.get(i);
+            if (!(r.size() == 1 && r.get(0).isEmpty())) {
+                out.add(new Record(lines.get(i), List.copyOf(r)));
+            }
+        }
+        return out;
+    }
+
     /** Reads a pairs file. @throws PairsFormatException see the class doc; UncheckedIOException on I/O errors */
     public static List<Row> read(Path file) {
         try (Reader r = Files.newBufferedReader(file, StandardCharsets.UTF_8)) {

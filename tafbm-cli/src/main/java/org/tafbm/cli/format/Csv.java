@@ -1,10 +1,8 @@
 package org.tafbm.cli.format;
 
-import java.io.BufferedReader;
 import java.io.IOException;
 import java.io.Reader;
 import java.io.Writer;
-import java.util.ArrayList;
 import java.util.List;
 
 /**
@@ -31,75 +29,13 @@ public final class Csv {
      * @throws FormatException for a quoted field that is not closed (naming the line it opened on)
      */
     public static List<Record> read(Reader reader, String name) throws IOException {
-        BufferedReader in = reader instanceof BufferedReader b ? b : new BufferedReader(reader);
-        List<Record> out = new ArrayList<>();
-        long line = 1;
-        long start = 1;
-        long quoteLine = 0;
-        List<String> rec = new ArrayList<>();
-        StringBuilder field = new StringBuilder();
-        boolean quoted = false;
-        boolean any = false;
-        int c;
-        while ((c = in.read()) != -1) {
-            char ch = (char) c;
-            if (quoted) {
-                if (ch == '"') {
-                    in.mark(1);
-                    int next = in.read();
-                    if (next == '"') {
-                        field.append('"');
-                    } else {
-                        quoted = false;
-                        if (next != -1) {
-                            in.reset();
-                        }
-                    }
-                } else {
-                    if (ch == '\n') {
-                        line++;
-                    }
-                    field.append(ch);
-                }
-                continue;
-            }
-            switch (ch) {
-                case '"' -> {
-                    quoted = true;
-                    quoteLine = line;
-                    any = true;
-                }
-                case ',' -> {
-                    rec.add(field.toString());
-                    field.setLength(0);
-                    any = true;
-                }
-                case '\r' -> { }
-                case '\n' -> {
-                    if (any || field.length() > 0) {
-                        rec.add(field.toString());
-                        out.add(new Record(start, List.copyOf(rec)));
-                    }
-                    rec = new ArrayList<>();
-                    field.setLength(0);
-                    any = false;
-                    line++;
-                    start = line;
-                }
-                default -> {
-                    field.append(ch);
-                    any = true;
-                }
-            }
+        try {
+            // one RFC 4180 reader for the whole project: tafbm-core's
+            return org.tafbm.io.PairsCsv.records(reader, name).stream()
+                    .map(r -> new Record(r.line(), r.fields())).toList();
+        } catch (org.tafbm.io.PairsCsv.PairsFormatException e) {
+            throw new FormatException(e.getMessage());
         }
-        if (quoted) {
-            throw new FormatException(name + ": line " + quoteLine + ": a quoted field is not closed");
-        }
-        if (any || field.length() > 0) {
-            rec.add(field.toString());
-            out.add(new Record(start, List.copyOf(rec)));
-        }
-        return out;
     }
 
     /** Writes one record, quoting fields that hold a comma, a quote, CR or LF; ends it with CRLF. */
