@@ -2,7 +2,6 @@ package org.tafbm.morph;
 
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Optional;
 import org.locationtech.jts.algorithm.InteriorPointArea;
 import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.GeometryFactory;
@@ -19,7 +18,7 @@ import org.tafbm.internal.InputChecks;
 /**
  * The plan of {@link LinearMorpher}: everything that does not depend on g, as plain arrays. Immutable.
  */
-final class LinearPlan implements MorphPlan {
+final class LinearPlan extends PairPlan {
     /** Arc-length positions closer than this (fraction of the perimeter) are one sample point. */
     private static final double MERGE = 1e-12;
     /** Start pairs whose cost is within this relative amount of the best tie. */
@@ -27,16 +26,13 @@ final class LinearPlan implements MorphPlan {
 
     static final String INVALID_INTERMEDIATE = "invalid-intermediate";
 
-    private final Polygon a;
-    private final Polygon b;
     private final GeometryFactory factory;
     private final Pair shell;
     private final Pair[] holes;
     private final Lone[] loneHoles;
 
     private LinearPlan(Polygon a, Polygon b, Pair shell, Pair[] holes, Lone[] loneHoles) {
-        this.a = a;
-        this.b = b;
+        super(a, b);
         this.factory = a.getFactory();
         this.shell = shell;
         this.holes = holes;
@@ -72,23 +68,6 @@ final class LinearPlan implements MorphPlan {
             }
         }
         return new LinearPlan(a, b, shell, pairs.toArray(new Pair[0]), lone.toArray(new Lone[0]));
-    }
-
-    /** A copy of a: the plan's own stays out of reach of callers. */
-    @Override
-    public Polygon detailed() {
-        return (Polygon) a.copy();
-    }
-
-    /** A copy of b. */
-    @Override
-    public Polygon generalized() {
-        return (Polygon) b.copy();
-    }
-
-    @Override
-    public Optional<String> fallback() {
-        return Optional.empty();
     }
 
     @Override

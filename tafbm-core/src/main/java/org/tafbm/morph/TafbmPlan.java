@@ -2,7 +2,6 @@ package org.tafbm.morph;
 
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Optional;
 import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.GeometryFactory;
 import org.locationtech.jts.geom.LinearRing;
@@ -32,11 +31,9 @@ import org.tafbm.internal.Validity;
  *       b below, is returned).</li>
  * </ul>
  */
-public final class TafbmPlan implements MorphPlan {
+public final class TafbmPlan extends PairPlan {
     private static final int BISECTIONS = 10;
 
-    private final Polygon a;
-    private final Polygon b;
     private final GeometryFactory factory;
     private final RingPlan shell;
     private final MatchedHole[] matchedHoles;
@@ -47,9 +44,8 @@ public final class TafbmPlan implements MorphPlan {
 
     TafbmPlan(Polygon a, Polygon b, RingPlan shell, List<MatchedHole> matchedHoles, List<ScaledHole> lonelyHoles,
             double matchRadius) {
+        super(a, b);
         this.matchRadius = matchRadius;
-        this.a = a;
-        this.b = b;
         this.factory = a.getFactory();
         this.shell = shell;
         this.matchedHoles = matchedHoles.toArray(new MatchedHole[0]);
@@ -65,23 +61,6 @@ public final class TafbmPlan implements MorphPlan {
      * the construction is not simple at some g (the nearer end, shrunk to fit by the hole repair).
      */
     record MatchedHole(RingPlan plan, Coordinate[] ofA, Coordinate[] ofB) {
-    }
-
-    /** A copy of a: the plan's own stays out of reach of callers. */
-    @Override
-    public Polygon detailed() {
-        return (Polygon) a.copy();
-    }
-
-    /** A copy of b. */
-    @Override
-    public Polygon generalized() {
-        return (Polygon) b.copy();
-    }
-
-    @Override
-    public Optional<String> fallback() {
-        return Optional.empty();
     }
 
     /** The match radius r the shell's segmentation used (smaller than the option's when the shell was matched again). */
