@@ -72,12 +72,9 @@ final class LinearPlan extends PairPlan {
 
     @Override
     public MorphResult evaluate(double g) {
-        InputChecks.g(g);
-        if (g == 1.0) {
-            return MorphResult.ok((Polygon) a.copy(), g);
-        }
-        if (g == 0.0) {
-            return MorphResult.ok((Polygon) b.copy(), g);
+        MorphResult end = atEnd(g);
+        if (end != null) {
+            return end;
         }
         PrecisionModel pm = factory.getPrecisionModel();
         LinearRing outer = factory.createLinearRing(shell.at(g, pm, false));

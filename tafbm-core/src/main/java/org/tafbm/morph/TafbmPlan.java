@@ -7,7 +7,6 @@ import org.locationtech.jts.geom.GeometryFactory;
 import org.locationtech.jts.geom.LinearRing;
 import org.locationtech.jts.geom.Polygon;
 import org.locationtech.jts.operation.valid.IsValidOp;
-import org.tafbm.internal.InputChecks;
 import org.tafbm.internal.RingPlan;
 import org.tafbm.internal.Validity;
 
@@ -94,12 +93,9 @@ public final class TafbmPlan extends PairPlan {
 
     @Override
     public MorphResult evaluate(double g) {
-        InputChecks.g(g);
-        if (g == 1.0) {
-            return MorphResult.ok((Polygon) a.copy(), g);
-        }
-        if (g == 0.0) {
-            return MorphResult.ok((Polygon) b.copy(), g);
+        MorphResult end = atEnd(g);
+        if (end != null) {
+            return end;
         }
         Coordinate[] outer = shell.at(g);
         if (outer == null || !shell.isSimple(outer, factory)) {
