@@ -50,9 +50,10 @@ import org.tafbm.matching.SideMatching;
  * <h2>Choices the paper leaves open</h2>
  * Segmentation and classification: {@link SideMatcher}. Closure, rotation, position, subsets without a
  * homogeneous side: {@link org.tafbm.internal.RingPlan}. When the shell's construction is not simple at the
- * plan-time probes g = 0.05, ¼, ½, ¾, 0.95, the shell is matched again with r × ¼, ⅒ and 1/20, then all four
- * again with b moved so its centroid sits on a's (first, for pairs that do not overlap), and the first that passes
- * is kept ({@link TafbmPlan#matchRadius()} reports the r used); when none passes, the first is kept and
+ * plan-time probes g = 0.01, 0.05, ¼, ½, ¾, 0.95, 0.99, the shell is matched again with r × ¼, ⅒ and 1/20, then
+ * all four again with b moved so its centroid sits on a's (first, for pairs that do not overlap), then all of
+ * that with δ/2 and with 1.5 δ; the first that passes is kept ({@link TafbmPlan#matchRadius()} and
+ * {@link TafbmPlan#angleTolerance()} report the r and δ used); when none passes, the first is kept and
  * {@link TafbmPlan#evaluate} falls back where it must. Start point: P1-P4 of section 4.1, with an optional
  * anchor (P3) that wins; without it {@link TafbmOptions.StartPoint}.
  *
@@ -66,7 +67,7 @@ import org.tafbm.matching.SideMatching;
  * ({@code hole-shrunk}: 163 of 57,974 NLS results).
  */
 public final class TafbmMorpher implements MorphStrategy {
-    private static final double[] PROBES = {0.05, 0.25, 0.5, 0.75, 0.95};
+    private static final double[] PROBES = {0.01, 0.05, 0.25, 0.5, 0.75, 0.95, 0.99};
     private static final double[] RADII = {1, 0.25, 0.1, 0.05};
     private final TafbmOptions options;
     private final RingPlan.Pin pinRule;
@@ -138,29 +139,37 @@ public final class TafbmMorpher implements MorphStrategy {
                 ? new Coordinate[] {none, moved} : new Coordinate[] {moved, none};
         RingPlan shell = null;
         double used = radius;
+        double usedDelta = options.angleTolerance();
         Coordinate shift = frames[0];
+        double[] deltas = {options.angleTolerance(), options.angleTolerance() / 2,
+            Math.min(89, options.angleTolerance() * 1.5)};
         search:
-        for (Coordinate frame : frames) {
-            for (double factor : RADII) {
-                // a match that folds the shell at a probe: match again with a smaller radius, so fewer b vertices
-                // reach for far a vertices (seen on NLS pair 417541109); keep the first whose probes are simple
-                RingPlan candidate = ringPlan(a.getExteriorRing(), b.getExteriorRing(), radius * factor, anchor,
-                        centre, frame, "shell");
-                if (shell == null) {
-                    shell = candidate;
-                }
-                if (probesValid(candidate, f)) {
-                    shell = candidate;
-                    used = radius * factor;
-                    shift = frame;
-                    break search;
+        for (double delta : deltas) {
+            for (Coordinate frame : frames) {
+                for (double factor : RADII) {
+                    // a match that folds the shell at a probe: match again with a smaller radius, so fewer b
+                    // vertices reach for far a vertices (seen on NLS pair 417541109), in the other frame, then
+                    // with δ halved (a bump's sides turn heterogeneous and vanish, instead of lingering at a sharp
+                    // corner of b near g = 0: OSM 980924865) or 1.5 δ; keep the first whose probes are all simple
+                    RingPlan candidate = ringPlan(a.getExteriorRing(), b.getExteriorRing(), radius * factor, delta,
+                            anchor, centre, frame, "shell");
+                    if (shell == null) {
+                        shell = candidate;
+                    }
+                    if (probesValid(candidate, f)) {
+                        shell = candidate;
+                        used = radius * factor;
+                        usedDelta = delta;
+                        shift = frame;
+                        break search;
+                    }
                 }
             }
         }
         List<TafbmPlan.MatchedHole> matched = new ArrayList<>();
         List<TafbmPlan.ScaledHole> lonely = new ArrayList<>();
         matchHoles(f, a, b, shift, matched, lonely);
-        return new TafbmPlan(a, b, shell, matched, lonely, used);
+        return new TafbmPlan(a, b, shell, matched, lonely, used, usedDelta);
     }
 
     /** Whether the shell's construction is simple at a few g (a cheap plan-time check; evaluate checks all). */
@@ -174,8 +183,8 @@ public final class TafbmMorpher implements MorphStrategy {
         return true;
     }
 
-    private RingPlan ringPlan(LinearRing ra, LinearRing rb, double radius, Coordinate anchor, Coordinate centre,
-            Coordinate shift, String what) {
+    private RingPlan ringPlan(LinearRing ra, LinearRing rb, double radius, double delta, Coordinate anchor,
+            Coordinate centre, Coordinate shift, String what) {
         Coordinate[] ca = Rings.cleanCcw(ra);
         Coordinate[] cb = Rings.cleanCcw(rb);
         if (ca.length < 3) {
@@ -190,7 +199,7 @@ public final class TafbmMorpher implements MorphStrategy {
         for (int i = 0; i < cb.length; i++) {
             moved[i] = new Coordinate(cb[i].x + shift.x, cb[i].y + shift.y);
         }
-        SideMatching m = new SideMatcher(radius, options.angleTolerance()).match(ca, moved);
+        SideMatching m = new SideMatcher(radius, delta).match(ca, moved);
         return RingPlan.of(m, anchor, pinRule, centre, shift);
     }
 
@@ -205,7 +214,7 @@ public final class TafbmMorpher implements MorphStrategy {
             Polygon hb = f.createPolygon(b.getInteriorRingN(ij[1]).getCoordinates());
             Polygon ha = f.createPolygon(a.getInteriorRingN(ij[0]).getCoordinates());
             RingPlan plan = ringPlan(a.getInteriorRingN(ij[0]), b.getInteriorRingN(ij[1]),
-                    options.radiusFor(hb.getArea()), null, ha.getCentroid().getCoordinate(), shift, "hole " + ij[0]);
+                    options.radiusFor(hb.getArea()), options.angleTolerance(), null, ha.getCentroid().getCoordinate(), shift, "hole " + ij[0]);
             matched.add(new TafbmPlan.MatchedHole(plan, cw(a.getInteriorRingN(ij[0])), cw(b.getInteriorRingN(ij[1]))));
         }
         for (int i = 0; i < na; i++) {

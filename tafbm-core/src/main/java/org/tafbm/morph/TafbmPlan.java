@@ -40,11 +40,13 @@ public final class TafbmPlan extends PairPlan {
     /** Per hole (matched first, then lonely): the point a shrunk stand-in is scaled about, or null (find one). */
     private final Coordinate[] holeCentres;
     private final double matchRadius;
+    private final double angleTolerance;
 
     TafbmPlan(Polygon a, Polygon b, RingPlan shell, List<MatchedHole> matchedHoles, List<ScaledHole> lonelyHoles,
-            double matchRadius) {
+            double matchRadius, double angleTolerance) {
         super(a, b);
         this.matchRadius = matchRadius;
+        this.angleTolerance = angleTolerance;
         this.factory = a.getFactory();
         this.shell = shell;
         this.matchedHoles = matchedHoles.toArray(new MatchedHole[0]);
@@ -65,6 +67,11 @@ public final class TafbmPlan extends PairPlan {
     /** The match radius r the shell's segmentation used (smaller than the option's when the shell was matched again). */
     public double matchRadius() {
         return matchRadius;
+    }
+
+    /** The angle tolerance δ (degrees) the shell's classification used (other than the option's when rematched). */
+    public double angleTolerance() {
+        return angleTolerance;
     }
 
     /** Number of sides of the shell's plan (a's sides, split points and inserted b sides). */

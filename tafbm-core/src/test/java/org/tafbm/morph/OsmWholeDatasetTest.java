@@ -64,11 +64,11 @@ class OsmWholeDatasetTest {
     }
 
     /**
-     * Fallbacks measured on the whole set: one, osm 980924865 at g = 0.05 (from g = 0.01 to 0.07 the 0.7 m
-     * protrusion at b's acute corner, shrunk to g times its size, folds over b's next side; the nearer end b is
-     * returned, a step of under 0.2 m to the morph at g = 0.1). A regression guard: the goal is zero.
+     * Fallbacks measured on the whole set: none. Regression: osm 980924865 had one at g = 0.05 (from g = 0.01 to
+     * 0.07 its 0.7 m protrusion at b's acute corner, shrunk to g times its size, folded over b's next side) until
+     * the plan-time probes at g = 0.01 and 0.05 sent such shells to a second match with δ/2.
      */
-    static final int OSM_FALLBACKS = 1;
+    static final int OSM_FALLBACKS = 0;
 
     /** osm_id and wkt of every row of buildings.csv (the same RFC 4180 reader as the pairs files). */
     private static java.util.List<String[]> readBuildings() throws Exception {

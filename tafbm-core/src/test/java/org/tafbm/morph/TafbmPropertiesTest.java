@@ -128,40 +128,31 @@ class TafbmPropertiesTest {
     }
 
     /**
-     * Against a Douglas-Peucker-like simplification, whose diagonal sides meet a's small bumps at sharp corners,
-     * every result is valid, and where the construction folds (near g = 0: a bump shrunk to g times its size at
-     * b's corner crosses b's next side; see {@link #knownLimitBumpAtASharpCornerOfB()}) the fallback is the
-     * documented one: reported as invalid-intermediate, exactly the nearer end. The share of such results is
-     * counted: at most 2% of the tries.
+     * Against a Douglas-Peucker-like simplification, whose diagonal sides meet a's small bumps at sharp corners:
+     * every result valid and regular too (such a pair, found here, folded near g = 0 until the plan learnt to
+     * match again with δ/2: {@link #bumpAtASharpCornerOfBIsMatchedAgainWithHalfTheAngleTolerance()}).
      */
     @Property(tries = 300, seed = SEED)
-    void validAgainstASimplificationWithDocumentedFallbacks(@ForAll("footprints") Footprint f,
+    void validAgainstASimplification(@ForAll("footprints") Footprint f,
             @ForAll @DoubleRange(min = 0, max = 1) double g) {
         Polygon b = simplified(f);
         MorphPlan plan = MORPHER.plan(f.polygon(), b);
         MorphResult r = plan.evaluate(g);
         assertThat(IsValidOp.isValid(r.geometry())).as(r.status()).isTrue();
-        if (r.isFallback()) {
-            assertThat(r.reason()).isEqualTo("invalid-intermediate");
-            assertThat(r.geometry().equalsExact(g >= 0.5 ? f.polygon() : b)).isTrue();
-            SIMPLIFIED_FALLBACKS.incrementAndGet();
-        }
+        assertThat(r.isFallback()).as(r.toString()).isFalse();
         assertThat(plan.at(1).equalsExact(f.polygon())).isTrue();
         assertThat(plan.at(0).equalsExact(b)).isTrue();
-        assertThat(SIMPLIFIED_FALLBACKS.get()).isLessThanOrEqualTo(6);
     }
-
-    private static final java.util.concurrent.atomic.AtomicInteger SIMPLIFIED_FALLBACKS =
-            new java.util.concurrent.atomic.AtomicInteger();
 
     /**
      * Regression, from jqwik (seed 4940752001943026934): a 10 × 3 m footprint with 0.2-0.6 m bumps against its
-     * simplification, whose corner (380443.255 6670619.170) is the tip of a bump. From g = 0.001 to 0.05 the shrunk
-     * neighbouring bumps cross b's next side there, and b is returned as a reported fallback; from g = 0.1 on the
-     * construction is valid. A known limit (the same as OSM 980924865): when it is fixed, this test flips.
+     * simplification, whose corner (380443.255 6670619.170) is the tip of a bump. With δ = 20° the shrunk
+     * neighbouring bumps crossed b's next side there from g = 0.001 to 0.05 (b was returned as a fallback); the
+     * plan-time probes at g = 0.01 and 0.05 now see it and the shell is matched again with δ = 10°, where those
+     * bumps are heterogeneous and vanish. The same case as OSM 980924865.
      */
     @org.junit.jupiter.api.Test
-    void knownLimitBumpAtASharpCornerOfB() {
+    void bumpAtASharpCornerOfBIsMatchedAgainWithHalfTheAngleTolerance() {
         Polygon a = Shapes.polygon("POLYGON ((380432.6451297335 6670617.919054313, 380433.75926990807 6670617.919054313,"
                 + " 380433.75926990807 6670618.516858353, 380434.5044211369 6670618.516858353, 380434.5044211369"
                 + " 6670617.919054313, 380436.0815425053 6670617.919054313, 380436.0815425053 6670618.220000513,"
@@ -175,15 +166,11 @@ class TafbmPropertiesTest {
                 + " 6670619.942320057, 380442.6451297335 6670619.942320057, 380442.6451297335 6670620.919054313,"
                 + " 380432.6451297335 6670620.919054313, 380432.6451297335 6670617.919054313))");
         Polygon b = (Polygon) TopologyPreservingSimplifier.simplify(a, 1.0);
-        MorphPlan plan = MORPHER.plan(a, b);
-        for (double g : new double[] {0.01, 0.05}) {
-            MorphResult r = plan.evaluate(g);
-            assertThat(r.status()).isEqualTo("fallback:invalid-intermediate");
-            assertThat(r.geometry().equalsExact(b)).isTrue();
-        }
-        for (double g : new double[] {0.1, 0.5, 0.9}) {
-            MorphResult r = plan.evaluate(g);
-            assertThat(r.isFallback()).isFalse();
+        TafbmPlan plan = MORPHER.plan(a, b);
+        assertThat(plan.angleTolerance()).isEqualTo(10.0);
+        for (int k = 1; k < 1000; k++) {
+            MorphResult r = plan.evaluate(k / 1000.0);
+            assertThat(r.isFallback()).as(r.toString()).isFalse();
             assertThat(IsValidOp.isValid(r.geometry())).isTrue();
         }
     }
