@@ -60,11 +60,10 @@ import org.tafbm.matching.SideMatching;
  * <h2>Known limits</h2>
  * One-to-one pairs only (no aggregation or collapse to a point: that is a different operator). Only one anchor is
  * honoured. Holes are matched greedily by overlap area. The validity check is exact; the fallbacks are not
- * continuous in g where they switch on. Near g = 0, a small detail of a next to a sharp corner of a non-rectilinear
- * b can fold over b's next side (shrunk to g times its size): those few g give b as a reported
- * {@code invalid-intermediate} fallback (1 of 372,057 results on the OSM Liechtenstein footprints; none on the NLS
- * pairs). A courtyard open in one scale and closed in the other is shrunk to fit where it would cross the shell
- * ({@code hole-shrunk}: 163 of 57,974 NLS results).
+ * continuous in g where they switch on. The plan-time probes see 7 values of g only: a shell that folds between
+ * them is not matched again, and evaluate then falls back ({@code invalid-intermediate}; none on the NLS pairs
+ * or the OSM Liechtenstein footprints). A courtyard open in one scale and closed in the other is shrunk to fit
+ * where it would cross the shell ({@code hole-shrunk}: 163 of 57,974 NLS results).
  */
 public final class TafbmMorpher implements MorphStrategy {
     private static final double[] PROBES = {0.01, 0.05, 0.25, 0.5, 0.75, 0.95, 0.99};
