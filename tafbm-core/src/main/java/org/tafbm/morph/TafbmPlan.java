@@ -223,10 +223,14 @@ public final class TafbmPlan extends PairPlan {
         return best == null ? null : factory.createLinearRing(best);
     }
 
+    /** Whether the shell with the kept holes and this one is valid (the same exact test as a regular result's). */
     private boolean fits(LinearRing shellRing, List<LinearRing> kept, Coordinate[] hole) {
-        List<LinearRing> all = new ArrayList<>(kept);
-        all.add(factory.createLinearRing(hole));
-        return IsValidOp.isValid(factory.createPolygon(shellRing, all.toArray(new LinearRing[0])));
+        Coordinate[][] rings = new Coordinate[kept.size() + 1][];
+        for (int i = 0; i < kept.size(); i++) {
+            rings[i] = kept.get(i).getCoordinates();
+        }
+        rings[kept.size()] = hole;
+        return Validity.isValidPolygon(shellRing.getCoordinates(), rings, factory);
     }
 
     private Polygon polygon(LinearRing shellRing, Coordinate[][] rings) {
