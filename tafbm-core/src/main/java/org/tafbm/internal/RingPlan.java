@@ -425,6 +425,7 @@ public final class RingPlan {
         boolean startWritten = true; // whether the vertex where the current side starts is in out
         for (int s = 0; s < n; s++) {
             int i = (pin + s) % n;
+            // the directions of the first pass again: recomputed rather than kept, so at(g) allocates only its result
             double ux = g * ax[i] + h * bx[i];
             double uy = g * ay[i] + h * by[i];
             if (turns[i]) {

@@ -136,6 +136,9 @@ public final class TafbmMorpher implements MorphStrategy {
         Coordinate none = new Coordinate(0, 0);
         Coordinate[] frames = a.getEnvelopeInternal().intersects(b.getEnvelopeInternal())
                 ? new Coordinate[] {none, moved} : new Coordinate[] {moved, none};
+        // cleaned once: every candidate of the search below matches the same two rings
+        Coordinate[] shellA = cleaned(a.getExteriorRing(), "detailed", "shell");
+        Coordinate[] shellB = cleaned(b.getExteriorRing(), "generalized", "shell");
         RingPlan shell = null;
         double used = radius;
         double usedDelta = options.angleTolerance();
@@ -150,8 +153,7 @@ public final class TafbmMorpher implements MorphStrategy {
                     // vertices reach for far a vertices (seen on NLS pair 417541109), in the other frame, then
                     // with δ halved (a bump's sides turn heterogeneous and vanish, instead of lingering at a sharp
                     // corner of b near g = 0: OSM 980924865) or 1.5 δ; keep the first whose probes are all simple
-                    RingPlan candidate = ringPlan(a.getExteriorRing(), b.getExteriorRing(), radius * factor, delta,
-                            anchor, centre, frame, "shell");
+                    RingPlan candidate = ringPlan(shellA, shellB, radius * factor, delta, anchor, centre, frame);
                     if (shell == null) {
                         shell = candidate;
                     }
@@ -184,16 +186,22 @@ public final class TafbmMorpher implements MorphStrategy {
 
     private RingPlan ringPlan(LinearRing ra, LinearRing rb, double radius, double delta, Coordinate anchor,
             Coordinate centre, Coordinate shift, String what) {
-        Coordinate[] ca = Rings.cleanCcw(ra);
-        Coordinate[] cb = Rings.cleanCcw(rb);
-        if (ca.length < 3) {
-            throw new MorphInputException("degenerate-detailed", "The detailed " + what
+        return ringPlan(cleaned(ra, "detailed", what), cleaned(rb, "generalized", what), radius, delta, anchor,
+                centre, shift);
+    }
+
+    /** A ring's open, counter-clockwise vertices without repeats or collinear vertices; three at least. */
+    private static Coordinate[] cleaned(LinearRing r, String role, String what) {
+        Coordinate[] c = Rings.cleanCcw(r);
+        if (c.length < 3) {
+            throw new MorphInputException("degenerate-" + role, "The " + role + " " + what
                     + " has fewer than 3 distinct non-collinear vertices");
         }
-        if (cb.length < 3) {
-            throw new MorphInputException("degenerate-generalized", "The generalized " + what
-                    + " has fewer than 3 distinct non-collinear vertices");
-        }
+        return c;
+    }
+
+    private RingPlan ringPlan(Coordinate[] ca, Coordinate[] cb, double radius, double delta, Coordinate anchor,
+            Coordinate centre, Coordinate shift) {
         Coordinate[] moved = new Coordinate[cb.length];
         for (int i = 0; i < cb.length; i++) {
             moved[i] = new Coordinate(cb[i].x + shift.x, cb[i].y + shift.y);

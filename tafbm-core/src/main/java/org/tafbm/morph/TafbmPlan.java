@@ -249,12 +249,14 @@ public final class TafbmPlan extends PairPlan {
         return r;
     }
 
+    /** Reverses a ring the plan has just built, in place (it is the result's own array: no second copy). */
     private static Coordinate[] reversed(Coordinate[] c) {
-        Coordinate[] r = new Coordinate[c.length];
-        for (int i = 0; i < c.length; i++) {
-            r[i] = c[c.length - 1 - i];
+        for (int i = 0, j = c.length - 1; i < j; i++, j--) {
+            Coordinate t = c[i];
+            c[i] = c[j];
+            c[j] = t;
         }
-        return r;
+        return c;
     }
 
     /** A hole on one side only: scaled about its interior point by g (a's hole) or 1 − g (b's hole). */
