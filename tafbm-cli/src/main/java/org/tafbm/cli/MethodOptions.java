@@ -1,6 +1,7 @@
 package org.tafbm.cli;
 
 import java.io.PrintWriter;
+import org.tafbm.frame.LocalOriginStrategy;
 import org.tafbm.morph.MorphStrategy;
 import org.tafbm.morph.TafbmOptions;
 import picocli.CommandLine.Option;
@@ -45,6 +46,6 @@ final class MethodOptions {
                     + "method " + method + " ignores them");
         }
         // planar data of any magnitude: far-out footprints about a local origin, oversized ones refused
-        return new LocalOriginStrategy(Methods.create(method, options), matchRadius == null);
+        return LocalOriginStrategy.of(Methods.create(method, options), matchRadius == null);
     }
 }

@@ -1,19 +1,27 @@
-package org.tafbm.cli;
+package org.tafbm.frame;
 
+import java.util.Objects;
 import java.util.Optional;
 import org.locationtech.jts.geom.CoordinateSequence;
 import org.locationtech.jts.geom.CoordinateSequenceFilter;
 import org.locationtech.jts.geom.Envelope;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.Polygon;
+import org.tafbm.morph.LinearMorpher;
 import org.tafbm.morph.MorphInputException;
 import org.tafbm.morph.MorphPlan;
 import org.tafbm.morph.MorphResult;
 import org.tafbm.morph.MorphStrategy;
+import org.tafbm.morph.TafbmMorpher;
 
 /**
- * Any strategy, made safe for planar coordinates of any finite magnitude (issue 14): the command line plans
- * through this.
+ * Any strategy, made safe for planar coordinates of any finite magnitude: a decorator that library callers,
+ * the command line and the GeoTools process can put around {@link TafbmMorpher} or {@link LinearMorpher}.
+ *
+ * <pre>{@code
+ * MorphStrategy safe = LocalOriginStrategy.of(new TafbmMorpher());      // relative match radius: scalable
+ * MorphPlan plan = safe.plan(detailed, generalized);
+ * }</pre>
  *
  * <ul>
  *   <li>A footprint farther than 2^32 from the origin is morphed about a local origin: the
@@ -22,7 +30,7 @@ import org.tafbm.morph.MorphStrategy;
  *       so the ends are exact: at g = 1 the detailed footprint's own vertices, at g = 0 the generalized one's.
  *       Without this the shoelace area of a ring at 1e200 overflows and the morph fails inside
  *       ({@code error:internal}: "Ring b must be counter-clockwise").</li>
- *   <li>A footprint whose extent exceeds {@value #LARGEST_SPAN_TEXT} units (its area would overflow a double)
+ *   <li>A footprint whose extent exceeds 1e150 units (its area would overflow a double)
  *       is morphed scaled down by a power of two, exact both ways, when the strategy does not depend on the
  *       scale (the default, relative match radius); with an absolute {@code --match-radius} it is refused with
  *       the reason {@code too-large-detailed} / {@code too-large-generalized}. Likewise a footprint smaller than
@@ -30,30 +38,53 @@ import org.tafbm.morph.MorphStrategy;
  *   <li>An intermediate result that the move back rounds into an invalid polygon (a footprint barely larger than
  *       the coordinates' grid) is replaced by the nearer end, as {@code fallback:far-out-rounding}.</li>
  * </ul>
- * Null, empty and non-finite input goes to the strategy unchanged, which reports it. Immutable, thread-safe as
- * the wrapped strategy is.
+ * Null, empty and non-finite input goes to the strategy unchanged, which reports it. Footprints nearer than
+ * 2^32 with ordinary extents are planned by the wrapped strategy itself (the same plan, no copy). Immutable,
+ * thread-safe as the wrapped strategy is.
  */
-final class LocalOriginStrategy implements MorphStrategy {
+public final class LocalOriginStrategy implements MorphStrategy {
     /** Beyond this |coordinate| the morph runs about a local origin (2^32: far beyond any projected CRS). */
-    static final double FAR = 0x1p32;
+    public static final double FAR = 0x1p32;
     /** The largest extent accepted: its square (an area) is still far from overflow. */
-    static final double LARGEST_SPAN = 1e150;
+    public static final double LARGEST_SPAN = 1e150;
     /** The smallest extent morphed as it is (a smaller one's area underflows): scaled up when scalable. */
-    static final double SMALLEST_SPAN = 1e-150;
+    public static final double SMALLEST_SPAN = 1e-150;
     private static final String LARGEST_SPAN_TEXT = "1e150";
 
     private final MorphStrategy inner;
     private final boolean scalable;
 
-    /**
-     * @param scalable whether the strategy's result is the same up to scale when its input is scaled (true for
-     *     TAFBM with its default, relative match radius and for linear interpolation; false when the user gave
-     *     an absolute radius): then a footprint larger than {@value #LARGEST_SPAN_TEXT} is morphed scaled down
-     *     by a power of two (exact both ways) instead of refused
-     */
-    LocalOriginStrategy(MorphStrategy inner, boolean scalable) {
+    private LocalOriginStrategy(MorphStrategy inner, boolean scalable) {
         this.inner = inner;
         this.scalable = scalable;
+    }
+
+    /**
+     * The strategy made safe, for a strategy whose result is the same up to scale when its input is scaled (TAFBM
+     * with its default, relative match radius; linear interpolation).
+     *
+     * @throws NullPointerException if inner is null
+     */
+    public static LocalOriginStrategy of(MorphStrategy inner) {
+        return of(inner, true);
+    }
+
+    /**
+     * The strategy made safe; see {@link #of(MorphStrategy)}.
+     *
+     * @param inner the strategy that morphs
+     * @param scalable whether inner's result is the same up to scale when its input is scaled (false for TAFBM
+     *     with an absolute match radius): then a footprint larger than 1e150 is morphed
+     *     scaled down by a power of two (exact both ways) instead of refused
+     * @throws NullPointerException if inner is null
+     */
+    public static LocalOriginStrategy of(MorphStrategy inner, boolean scalable) {
+        return new LocalOriginStrategy(Objects.requireNonNull(inner, "inner"), scalable);
+    }
+
+    /** Whether footprints larger than 1e150 are scaled down rather than refused. */
+    public boolean scalable() {
+        return scalable;
     }
 
     @Override
