@@ -95,7 +95,7 @@ public final class QueryInverter {
         q.setProperties(Query.ALL_PROPERTIES);
         Filter f = target.getFilter();
         if (f != null) {
-            q.setFilter((Filter) f.accept(new GroupWidening(detailed, generalized, groupMargin), null));
+            q.setFilter((Filter) f.accept(new Widening(detailed, generalized, groupMargin), null));
         }
         return q;
     }
@@ -114,51 +114,21 @@ public final class QueryInverter {
         props.add(FF.property(name));
     }
 
-    /** Rewrites each BBOX; copies everything else (DuplicatingFilterVisitor). */
+    /**
+     * Rewrites each BBOX; copies everything else (DuplicatingFilterVisitor). Pair mode (groupMargin negative): the
+     * box widened on P, the generalized and the detailed attribute; whole-map mode ({@link #invertMap}): the
+     * generalized attribute's box widened by the group margin as well.
+     */
     static final class Widening extends DuplicatingFilterVisitor {
-        private final String detailed;
-        private final String generalized;
-
-        Widening(String detailed, String generalized) {
-            super(FF);
-            this.detailed = detailed;
-            this.generalized = generalized;
-        }
-
-        @Override
-        public Object visit(BBOX filter, Object extraData) {
-            BoundingBox box = filter.getBounds();
-            if (box == null || box.isEmpty()) {
-                return super.visit(filter, extraData);
-            }
-            double m = MARGIN_SHARE * Math.max(box.getWidth(), box.getHeight());
-            ReferencedEnvelope wide = widened(box, m, m);
-            Set<String> names = new LinkedHashSet<>();
-            Expression e1 = filter.getExpression1();
-            List<Filter> parts = new ArrayList<>();
-            if (e1 instanceof PropertyName p) {
-                names.add(p.getPropertyName());
-            } else {
-                parts.add(FF.bbox(visit(e1, extraData), wide, filter.getMatchAction()));
-            }
-            names.add(generalized);
-            if (detailed != null) {
-                names.add(detailed);
-            }
-            for (String n : names) {
-                parts.add(FF.bbox(FF.property(n), wide, filter.getMatchAction()));
-            }
-            return parts.size() == 1 ? parts.get(0) : FF.or(parts);
-        }
-    }
-
-    /** The whole-map rewrite of each BBOX (see {@link #invertMap}); copies everything else. */
-    static final class GroupWidening extends DuplicatingFilterVisitor {
         private final String detailed;
         private final String generalized;
         private final double groupMargin;
 
-        GroupWidening(String detailed, String generalized, double groupMargin) {
+        Widening(String detailed, String generalized) {
+            this(detailed, generalized, -1);
+        }
+
+        Widening(String detailed, String generalized, double groupMargin) {
             super(FF);
             this.detailed = detailed;
             this.generalized = generalized;
@@ -173,8 +143,7 @@ public final class QueryInverter {
             }
             double m = MARGIN_SHARE * Math.max(box.getWidth(), box.getHeight());
             ReferencedEnvelope wide = widened(box, m, m);
-            double[] group = margins(wide);
-            ReferencedEnvelope groups = widened(wide, group[0], group[1]);
+            boolean map = groupMargin >= 0;
             Set<String> names = new LinkedHashSet<>();
             Expression e1 = filter.getExpression1();
             List<Filter> parts = new ArrayList<>();
@@ -183,14 +152,23 @@ public final class QueryInverter {
             } else {
                 parts.add(FF.bbox(visit(e1, extraData), wide, filter.getMatchAction()));
             }
+            if (!map) {
+                names.add(generalized);
+            }
             if (detailed != null) {
                 names.add(detailed);
             }
-            names.remove(generalized);
+            if (map) {
+                names.remove(generalized);
+            }
             for (String n : names) {
                 parts.add(FF.bbox(FF.property(n), wide, filter.getMatchAction()));
             }
-            parts.add(FF.bbox(FF.property(generalized), groups, filter.getMatchAction()));
+            if (map) {
+                double[] group = margins(wide);
+                parts.add(FF.bbox(FF.property(generalized), widened(wide, group[0], group[1]),
+                        filter.getMatchAction()));
+            }
             return parts.size() == 1 ? parts.get(0) : FF.or(parts);
         }
 
