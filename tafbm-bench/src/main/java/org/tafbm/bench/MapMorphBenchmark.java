@@ -2,6 +2,7 @@ package org.tafbm.bench;
 
 import java.util.List;
 import java.util.Optional;
+import java.util.stream.Collectors;
 import java.util.concurrent.TimeUnit;
 import org.openjdk.jmh.annotations.Benchmark;
 import org.openjdk.jmh.annotations.BenchmarkMode;
@@ -10,6 +11,7 @@ import org.openjdk.jmh.annotations.Measurement;
 import org.openjdk.jmh.annotations.Mode;
 import org.openjdk.jmh.annotations.OperationsPerInvocation;
 import org.openjdk.jmh.annotations.OutputTimeUnit;
+import org.openjdk.jmh.annotations.Param;
 import org.openjdk.jmh.annotations.Scope;
 import org.openjdk.jmh.annotations.Setup;
 import org.openjdk.jmh.annotations.State;
@@ -22,6 +24,7 @@ import org.tafbm.map.MapMatching;
 import org.tafbm.map.MapMorpher;
 import org.tafbm.map.MapPlan;
 import org.tafbm.map.MorphedFeature;
+import org.tafbm.map.Relation;
 
 /**
  * The whole-map morph on the bundled NLS Helsinki map (2,328 detailed buildings, the 1:50,000 layer), in the
@@ -35,6 +38,8 @@ import org.tafbm.map.MorphedFeature;
  *   <li>{@link #at}: one map feature's plan evaluated at g, cycling through the map's 2,219 features and the
  *       g sweep of {@link MorphBenchmark} (0.05 … 0.95): the cost per map feature drawn or skipped, to set against
  *       {@code MorphBenchmark.at}.</li>
+ *   <li>{@link #atKind}: the same, over the features of one relation kind only (its code: 1:1, n:1, 1:0,
+ *       collapse, 0:1), for the split of {@link #at}'s time: kind's score × its share of the features.</li>
  * </ul>
  */
 @BenchmarkMode(Mode.AverageTime)
@@ -66,6 +71,25 @@ public class MapMorphBenchmark {
         }
     }
 
+    /** The map's feature plans of one relation kind. */
+    @State(Scope.Benchmark)
+    public static class Kind {
+        @Param({"1:1", "n:1", "1:0", "collapse", "0:1"})
+        public String relation;
+
+        List<FeaturePlan> features;
+
+        @Setup
+        public void load() {
+            Relation kind = Relation.ofCode(relation);
+            List<MapFeature> detailed = NlsMap.detailed();
+            List<MapFeature> generalized = NlsMap.generalized();
+            MapPlan plan = new MapMorpher().plan(detailed, generalized, MapMatcher.byOverlap(detailed, generalized));
+            features = plan.features().stream().filter(f -> f.relation().relation() == kind)
+                    .collect(Collectors.toList());
+        }
+    }
+
     /** A cursor over the map's features and the g sweep (the benchmarks are single threaded). */
     @State(Scope.Thread)
     public static class Cursor extends MorphBenchmark.Cursor {
@@ -87,6 +111,13 @@ public class MapMorphBenchmark {
     @OutputTimeUnit(TimeUnit.NANOSECONDS)
     public Optional<MorphedFeature> at(Layers layers, Cursor cursor) {
         List<FeaturePlan> features = layers.plan.features();
+        return features.get(cursor.nextItem(features.size())).evaluate(cursor.nextG());
+    }
+
+    @Benchmark
+    @OutputTimeUnit(TimeUnit.NANOSECONDS)
+    public Optional<MorphedFeature> atKind(Kind kind, Cursor cursor) {
+        List<FeaturePlan> features = kind.features;
         return features.get(cursor.nextItem(features.size())).evaluate(cursor.nextG());
     }
 }
