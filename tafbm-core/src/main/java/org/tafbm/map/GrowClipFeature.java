@@ -2,6 +2,7 @@ package org.tafbm.map;
 
 import java.util.Optional;
 import org.locationtech.jts.geom.Geometry;
+import org.locationtech.jts.geom.GeometryComponentFilter;
 import org.locationtech.jts.geom.GeometryFactory;
 import org.locationtech.jts.geom.util.PolygonExtracter;
 import org.locationtech.jts.operation.buffer.BufferOp;
@@ -32,7 +33,9 @@ import org.locationtech.jts.operation.valid.IsValidOp;
  * by the nearer end and reported as {@code fallback:invalid-intermediate}.
  *
  * <p>Cost per evaluation: two buffers and three overlays, O(n log n) in the group's vertices; the plan holds
- * the {@value #SAMPLES} + 1 samples of each parameter.
+ * the {@value #SAMPLES} + 1 samples of each parameter. Where nothing is gained (B ⊆ U) or nothing lost (U ⊆ B),
+ * that side's radius is the same for every g in (0, 1): its buffer and overlay are made once at plan time and
+ * reused for that radius only (the result is the same to the bit; 4 of the 66 groups of the bundled map).
  */
 final class GrowClipFeature implements FeaturePlan {
     /** Mitre limit of both buffers: above √2 so that a right angle keeps its corner (Peng &amp; Touya use 1.5). */
@@ -50,6 +53,10 @@ final class GrowClipFeature implements FeaturePlan {
     private final double closing;
     private final double[] gained;
     private final double[] lost;
+    /** B ∩ mitreBuffer(U, r) made at plan time where every g in (0, 1) gives one r (nothing gained), else null. */
+    private final Fixed grownFixed;
+    /** U ∩ mitreBuffer(B, s) made at plan time where every g in (0, 1) gives one s (nothing lost), else null. */
+    private final Fixed keptFixed;
     private final String status;
 
     GrowClipFeature(MapRelation relation, Geometry union, Geometry block, String status) {
@@ -71,6 +78,45 @@ final class GrowClipFeature implements FeaturePlan {
         }
         monotone(gained);
         monotone(lost);
+        // a flat area curve (last sample ≤ 0) makes inverse() the same for every t in (0, 1): one overlay serves
+        // them all. It is reused only for the very radius it was made with, so the result cannot change.
+        this.grownFixed = gained[SAMPLES] <= 0 ? fixed(growRadius(0.5), true) : null;
+        this.keptFixed = lost[SAMPLES] <= 0 ? fixed(closeRadius(0.5), false) : null;
+    }
+
+    /** An overlay made at plan time for one radius: shared read-only by every evaluation at that radius. */
+    private record Fixed(double radius, Geometry shape) {
+        /** Whether r is this radius to the bit (0.0 and −0.0 differ). */
+        boolean isAt(double r) {
+            return Double.doubleToRawLongBits(r) == Double.doubleToRawLongBits(radius);
+        }
+    }
+
+    private Fixed fixed(double r, boolean grown) {
+        Geometry shape = grown ? inside(r) : outside(r);
+        // fill the envelope caches of the shape and its rings now, so that evaluations on other threads only read
+        shape.apply((GeometryComponentFilter) Geometry::getEnvelopeInternal);
+        return new Fixed(r, shape);
+    }
+
+    /** r(t): the radius the members grow by inside the block, even in area gained. */
+    double growRadius(double t) {
+        return inverse(gained, t) * growth;
+    }
+
+    /** s(t): the radius of the block's buffer that clips the members, even in area lost. */
+    double closeRadius(double t) {
+        return (1 - inverse(lost, t)) * closing;
+    }
+
+    /** B ∩ mitreBuffer(U, r): the plan-time overlay if it was made for this very r, else a new one. */
+    Geometry grown(double r) {
+        return grownFixed != null && grownFixed.isAt(r) ? grownFixed.shape() : inside(r);
+    }
+
+    /** U ∩ mitreBuffer(B, s): the plan-time overlay if it was made for this very s, else a new one. */
+    Geometry kept(double s) {
+        return keptFixed != null && keptFixed.isAt(s) ? keptFixed.shape() : outside(s);
     }
 
     /** Sampled areas can dip by rounding: make them non-decreasing so the inverse is defined. */
@@ -111,6 +157,21 @@ final class GrowClipFeature implements FeaturePlan {
         return p;
     }
 
+    /** U: the union of the detailed side (read-only). */
+    Geometry union() {
+        return union;
+    }
+
+    /** B: the generalized side (read-only). */
+    Geometry block() {
+        return block;
+    }
+
+    /** How many of the two overlays are made at plan time (0, 1 or 2). */
+    int planTimeOverlays() {
+        return (grownFixed != null ? 1 : 0) + (keptFixed != null ? 1 : 0);
+    }
+
     /** h(B, U) bound: how far the members grow. */
     double growth() {
         return growth;
@@ -136,8 +197,8 @@ final class GrowClipFeature implements FeaturePlan {
             return Optional.of(new MorphedFeature(relation, g, block.copy(), status));
         }
         double t = 1 - g;
-        Geometry grown = inside(inverse(gained, t) * growth);
-        Geometry kept = outside((1 - inverse(lost, t)) * closing);
+        Geometry grown = grown(growRadius(t));
+        Geometry kept = kept(closeRadius(t));
         Geometry a = polygonal(OverlayNGRobust.overlay(grown, kept, OverlayNG.UNION));
         if (a.isEmpty() || !IsValidOp.isValid(a)) {
             Geometry nearer = g >= 0.5 ? union : block;
