@@ -10,8 +10,9 @@ import java.util.Optional;
  * detailed feature once, an n:1 group as the union of its members), g = 0 the generalized map (every generalized
  * polygon exactly, every generalized point as that point, nothing else).
  *
- * <p>Cost of an evaluation: the pair morphs' O(m) each, a scale per shrinking or growing feature, and two
- * buffers and an overlay per n:1 group (O(n log n) in its vertices).
+ * <p>Cost of an evaluation: the pair morphs' O(m) each, a scale (and an overlay where it is concave) per shrinking
+ * or growing feature, and two buffers and three overlays per n:1 group (O(n log n) in its vertices), which make
+ * nearly all of the time on the bundled map.
  */
 public final class MapPlan {
     private final List<FeaturePlan> features;
