@@ -3,10 +3,16 @@ package org.tafbm.morph;
 import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
+import org.locationtech.jts.algorithm.Distance;
+import org.locationtech.jts.algorithm.PointLocation;
+import org.locationtech.jts.algorithm.RayCrossingCounter;
+import org.locationtech.jts.algorithm.RobustLineIntersector;
 import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.Envelope;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.GeometryFactory;
 import org.locationtech.jts.geom.LineString;
+import org.locationtech.jts.geom.Location;
 import org.locationtech.jts.geom.Polygon;
 import org.locationtech.jts.operation.overlayng.OverlayNG;
 import org.locationtech.jts.operation.overlayng.OverlayNGRobust;
@@ -194,8 +200,97 @@ final class CourtyardSlit {
     }
 
     private static boolean crossesMaterial(GeometryFactory f, Coordinate from, Coordinate to, Polygon other) {
+        // where the segment meets no side of other, it lies wholly inside or wholly outside: no overlay needed
+        Envelope env = new Envelope(from, to);
+        if (!env.intersects(other.getEnvelopeInternal())) {
+            return false;
+        }
+        if (!from.equals2D(to)) {
+            double[] ts = crossings(from, to, env, other);
+            if (ts.length == 0) {
+                return PointLocation.isInRing(from, other.getExteriorRing().getCoordinates())
+                        && !inAnyHole(from, other);
+            }
+            if (clearlyInside(from, to, ts, other)) {
+                return true; // a stretch of at least 1e-6 of it runs inside: far above the overlay's 1e-9
+            }
+        }
         LineString seg = f.createLineString(new Coordinate[] {from, to});
         return OverlayNGRobust.overlay(seg, other, OverlayNG.INTERSECTION).getLength() > 1e-9 * seg.getLength();
+    }
+
+    /**
+     * Where the segment from→to touches or crosses a side of any ring of the polygon (JTS's robust predicate), as
+     * sorted parameters along it; empty when it meets none.
+     */
+    private static double[] crossings(Coordinate from, Coordinate to, Envelope env, Polygon other) {
+        RobustLineIntersector li = new RobustLineIntersector();
+        double dx = to.x - from.x;
+        double dy = to.y - from.y;
+        double l2 = dx * dx + dy * dy;
+        double[] ts = new double[8];
+        int n = 0;
+        for (int r = 0; r <= other.getNumInteriorRing(); r++) {
+            Coordinate[] c = (r == 0 ? other.getExteriorRing() : other.getInteriorRingN(r - 1)).getCoordinates();
+            for (int i = 0; i + 1 < c.length; i++) {
+                if (!env.intersects(c[i], c[i + 1])) {
+                    continue;
+                }
+                li.computeIntersection(from, to, c[i], c[i + 1]);
+                for (int k = 0; k < li.getIntersectionNum(); k++) {
+                    Coordinate x = li.getIntersection(k);
+                    if (n == ts.length) {
+                        ts = java.util.Arrays.copyOf(ts, 2 * n);
+                    }
+                    ts[n++] = ((x.x - from.x) * dx + (x.y - from.y) * dy) / l2;
+                }
+            }
+        }
+        ts = java.util.Arrays.copyOf(ts, n);
+        java.util.Arrays.sort(ts);
+        return ts;
+    }
+
+    /**
+     * Whether a stretch of the segment between two neighbouring crossings (or an end), at least 1e-6 of its length,
+     * has its middle strictly inside the polygon: then all of that stretch is (it meets no ring in between).
+     */
+    private static boolean clearlyInside(Coordinate from, Coordinate to, double[] ts, Polygon other) {
+        double prev = 0;
+        for (int k = 0; k <= ts.length; k++) {
+            double t = k < ts.length ? Math.min(1, Math.max(0, ts[k])) : 1;
+            if (t - prev >= 1e-6) {
+                double m = (prev + t) / 2;
+                Coordinate c = new Coordinate(from.x + m * (to.x - from.x), from.y + m * (to.y - from.y));
+                if (strictlyInside(c, other)) {
+                    return true;
+                }
+            }
+            prev = Math.max(prev, t);
+        }
+        return false;
+    }
+
+    private static boolean strictlyInside(Coordinate c, Polygon p) {
+        if (RayCrossingCounter.locatePointInRing(c, p.getExteriorRing().getCoordinates()) != Location.INTERIOR) {
+            return false;
+        }
+        for (int r = 0; r < p.getNumInteriorRing(); r++) {
+            if (RayCrossingCounter.locatePointInRing(c, p.getInteriorRingN(r).getCoordinates())
+                    != Location.EXTERIOR) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    private static boolean inAnyHole(Coordinate c, Polygon p) {
+        for (int r = 0; r < p.getNumInteriorRing(); r++) {
+            if (PointLocation.isInRing(c, p.getInteriorRingN(r).getCoordinates())) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /** Whether a vertex candidate leaves its hole outwards (not at a reflex corner, into the hole). */
@@ -363,13 +458,21 @@ final class CourtyardSlit {
         }
     }
 
-    /** The least distance from the slit's inner points to the other end's boundary. */
+    /**
+     * The least distance from the slit's inner points to the other end's boundary: the least point-segment
+     * distance over the boundary's sides, the value {@code boundary.distance(point)} gives, without its allocation.
+     */
     private static double clearance(GeometryFactory f, Coordinate q, Coordinate p, Geometry boundary) {
         double least = Double.POSITIVE_INFINITY;
         for (int k = 1; k < SAMPLES; k++) {
             double t = k / (double) SAMPLES;
             Coordinate c = new Coordinate(q.x + t * (p.x - q.x), q.y + t * (p.y - q.y));
-            least = Math.min(least, boundary.distance(f.createPoint(c)));
+            for (int r = 0; r < boundary.getNumGeometries(); r++) {
+                Coordinate[] line = boundary.getGeometryN(r).getCoordinates();
+                for (int i = 0; i + 1 < line.length; i++) {
+                    least = Math.min(least, Distance.pointToSegment(c, line[i], line[i + 1]));
+                }
+            }
         }
         return least;
     }

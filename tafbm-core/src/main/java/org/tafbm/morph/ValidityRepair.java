@@ -89,11 +89,15 @@ final class ValidityRepair {
         return first;
     }
 
-    /** Whether the shell's construction is simple at every probe (a cheap plan-time check; evaluate checks all). */
+    /**
+     * Whether the shell's construction is simple at every probe (a cheap plan-time check; evaluate checks all):
+     * {@link RingPlan#isSimple}, the exact decision of {@link Validity#isSimpleShell} that tests only the side
+     * pairs whose plan-time boxes meet while every vertex is in its box.
+     */
     private static boolean probesValid(RingPlan plan, GeometryFactory factory) {
         for (double g : PROBES) {
             Coordinate[] c = plan.at(g);
-            if (c == null || !Validity.isSimpleShell(c, factory)) {
+            if (c == null || !plan.isSimple(c, factory)) {
                 return false;
             }
         }
