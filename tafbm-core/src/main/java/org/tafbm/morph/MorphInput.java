@@ -55,6 +55,9 @@ public final class MorphInput {
                 && Validity.isSimpleCcwRing(Rings.closed(Rings.cleanCcw(p.getExteriorRing()), true))) {
             return p; // the common case, without IsValidOp's cost: a simple ring once repeated points are dropped
         }
+        if (p.getNumInteriorRing() > 0 && validWithHoles(p) && p.getArea() > 0) {
+            return p; // the fast test is stricter than IsValidOp (rings may not touch), never looser
+        }
         TopologyValidationError err = new IsValidOp(p).getValidationError();
         if (err != null) {
             throw new MorphInputException("invalid-" + role,
@@ -64,6 +67,26 @@ public final class MorphInput {
             throw new MorphInputException("zero-area-" + role, "The " + role + " polygon has zero area");
         }
         return p;
+    }
+
+    /**
+     * Whether a polygon with holes passes {@link Validity#isValidPolygon} with repeated points dropped (which JTS
+     * accepts and that test does not): its "valid" is also JTS's; a "false" is left to {@link IsValidOp}.
+     */
+    private static boolean validWithHoles(Polygon p) {
+        Coordinate[] shell = Rings.openCcw(p.getExteriorRing());
+        if (shell.length < 3) {
+            return false;
+        }
+        Coordinate[][] holes = new Coordinate[p.getNumInteriorRing()][];
+        for (int i = 0; i < holes.length; i++) {
+            Coordinate[] h = Rings.openCcw(p.getInteriorRingN(i));
+            if (h.length < 3) {
+                return false;
+            }
+            holes[i] = Rings.closed(h, false);
+        }
+        return Validity.isValidPolygon(Rings.closed(shell, true), holes, p.getFactory());
     }
 
     /**

@@ -43,6 +43,18 @@ class AwkwardInputTest {
                 Arguments.of("spike", "POLYGON ((0 0, 10 0, 10 10, 10 15, 10 10, 0 10, 0 0))", SQUARE,
                         "invalid-detailed"),
                 Arguments.of("zero area", SQUARE, "POLYGON ((0 0, 10 0, 20 0, 0 0))", "invalid-generalized"),
+                Arguments.of("hole outside the shell", "POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0),"
+                        + " (12 2, 14 2, 14 4, 12 4, 12 2))", SQUARE, "invalid-detailed"),
+                Arguments.of("hole crossing the shell", SQUARE, "POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0),"
+                        + " (8 2, 12 2, 12 4, 8 4, 8 2))", "invalid-generalized"),
+                Arguments.of("nested holes", "POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0), (1 1, 9 1, 9 9, 1 9, 1 1),"
+                        + " (3 3, 5 3, 5 5, 3 5, 3 3))", SQUARE, "invalid-detailed"),
+                Arguments.of("overlapping holes", "POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0), (1 1, 5 1, 5 5, 1 5, 1 1),"
+                        + " (3 3, 7 3, 7 7, 3 7, 3 3))", SQUARE, "invalid-detailed"),
+                Arguments.of("bow-tie hole", "POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0), (2 2, 6 6, 6 2, 2 6, 2 2))",
+                        SQUARE, "invalid-detailed"),
+                Arguments.of("holes cutting the interior", "POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0),"
+                        + " (5 0, 6 5, 4 5, 5 0), (5 10, 4 5, 6 5, 5 10))", SQUARE, "invalid-detailed"),
                 Arguments.of("NaN coordinate", "POLYGON ((0 0, 10 0, NaN 10, 0 10, 0 0))", SQUARE,
                         "non-finite-detailed"));
     }
@@ -56,6 +68,59 @@ class AwkwardInputTest {
             assertThat(e.reason()).isEqualTo(reason);
             assertThat(e.getMessage()).contains(reason.substring(reason.lastIndexOf('-') + 1));
         });
+    }
+
+    /**
+     * Polygons with holes are accepted by a fast test that is stricter than IsValidOp (rings may not touch) and
+     * asked of IsValidOp where it fails: the verdict must be IsValidOp's on seeded random holes (rectangles and
+     * triangles on a grid in and around a square shell: touching, crossing, nested, overlapping and clean cases).
+     */
+    @Test
+    void polygonsWithHolesAreCheckedAsIsValidOpDoes() {
+        java.util.Random rnd = new java.util.Random(13);
+        org.locationtech.jts.geom.GeometryFactory f = NlsPairs.FACTORY;
+        int accepted = 0;
+        int rejected = 0;
+        for (int k = 0; k < 4000; k++) {
+            org.locationtech.jts.geom.LinearRing[] holes = new org.locationtech.jts.geom.LinearRing[1 + rnd.nextInt(3)];
+            for (int h = 0; h < holes.length; h++) {
+                holes[h] = f.createLinearRing(rnd.nextBoolean() ? rectangle(rnd) : triangle(rnd));
+            }
+            Polygon p = f.createPolygon(f.createLinearRing(Shapes.wkt(SQUARE).getCoordinates()), holes);
+            boolean jts = IsValidOp.isValid(p) && p.getArea() > 0;
+            boolean ours;
+            try {
+                MorphInput.polygon(p, "detailed");
+                ours = true;
+            } catch (MorphInputException e) {
+                assertThat(e.reason()).isEqualTo("invalid-detailed");
+                ours = false;
+            }
+            assertThat(ours).as(p.toText()).isEqualTo(jts);
+            if (ours) {
+                accepted++;
+            } else {
+                rejected++;
+            }
+        }
+        assertThat(accepted).isGreaterThan(400);
+        assertThat(rejected).isGreaterThan(400);
+    }
+
+    private static Coordinate[] rectangle(java.util.Random rnd) {
+        int x0 = rnd.nextInt(11);
+        int y0 = rnd.nextInt(11);
+        int x1 = Math.min(12, x0 + 1 + rnd.nextInt(4));
+        int y1 = Math.min(12, y0 + 1 + rnd.nextInt(4));
+        return new Coordinate[] {new Coordinate(x0, y0), new Coordinate(x1, y0), new Coordinate(x1, y1),
+            new Coordinate(x0, y1), new Coordinate(x0, y0)};
+    }
+
+    private static Coordinate[] triangle(java.util.Random rnd) {
+        Coordinate a = new Coordinate(rnd.nextInt(11), rnd.nextInt(11));
+        Coordinate b = new Coordinate(rnd.nextInt(11), rnd.nextInt(11));
+        Coordinate c = new Coordinate(rnd.nextInt(11), rnd.nextInt(11));
+        return new Coordinate[] {a, b, c, a.copy()};
     }
 
     @Test
