@@ -136,13 +136,15 @@ public final class RingPlan {
                     box[4 * v + 1] = Math.min(box[4 * v + 1], c.y);
                     box[4 * v + 2] = Math.max(box[4 * v + 2], c.x);
                     box[4 * v + 3] = Math.max(box[4 * v + 3], c.y);
-                    step[v] = Math.max(step[v], c.distance(prev[v]));
+                    double dx = c.x - prev[v].x;
+                    double dy = c.y - prev[v].y;
+                    step[v] = Math.max(step[v], dx * dx + dy * dy); // squared: one root per vertex below
                 }
             }
             prev = r;
         }
         for (int v = 0; v < n; v++) {
-            double m = step[v] + tiny; // a trajectory between samples bulges by less than the step between them
+            double m = Math.sqrt(step[v]) + tiny; // a trajectory between samples bulges by less than the step
             box[4 * v] -= m;
             box[4 * v + 1] -= m;
             box[4 * v + 2] += m;

@@ -492,7 +492,12 @@ public final class SideMatcher {
                 closest.put(t[jj], jj);
             }
         }
-        int[] candidates = closest.values().stream().mapToInt(Integer::intValue).sorted().toArray();
+        int[] candidates = new int[closest.size()];
+        int size = 0;
+        for (int jj : closest.values()) {
+            candidates[size++] = jj;
+        }
+        Arrays.sort(candidates);
         double[] ct = new double[candidates.length];
         for (int k = 0; k < candidates.length; k++) {
             ct[k] = t[candidates[k]];

@@ -3,9 +3,11 @@ package org.tafbm.morph;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.function.Function;
+import org.locationtech.jts.algorithm.RayCrossingCounter;
 import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.GeometryFactory;
 import org.locationtech.jts.geom.LinearRing;
+import org.locationtech.jts.geom.Location;
 import org.locationtech.jts.geom.Polygon;
 import org.locationtech.jts.operation.overlayng.OverlayNG;
 import org.locationtech.jts.operation.overlayng.OverlayNGRobust;
@@ -44,16 +46,25 @@ final class HoleMatching {
         for (int j = 0; j < nb; j++) {
             hb[j] = f.createPolygon(b.getInteriorRingN(j).getCoordinates());
         }
-        List<double[]> overlaps = new ArrayList<>();
+        List<int[]> near = new ArrayList<>();
         for (int i = 0; i < na; i++) {
             for (int j = 0; j < nb; j++) {
                 if (ha[i].getEnvelopeInternal().intersects(hb[j].getEnvelopeInternal())) {
-                    // OverlayNGRobust: JTS's overlay with snapping fallbacks, no TopologyException on valid rings
-                    double area = OverlayNGRobust.overlay(ha[i], hb[j], OverlayNG.INTERSECTION).getArea();
-                    if (area > 0) {
-                        overlaps.add(new double[] {area, i, j});
-                    }
+                    near.add(new int[] {i, j});
                 }
+            }
+        }
+        List<double[]> overlaps = new ArrayList<>();
+        for (int[] ij : near) {
+            Polygon x = ha[ij[0]];
+            Polygon y = hb[ij[1]];
+            // a lone candidate needs no area, only whether it is positive: so when a vertex of one hole lies
+            // strictly inside the other; OverlayNGRobust (JTS's overlay with snapping fallbacks, no
+            // TopologyException on valid rings) otherwise
+            double area = near.size() == 1 && (vertexInside(x, y) || vertexInside(y, x)) ? 1
+                    : OverlayNGRobust.overlay(x, y, OverlayNG.INTERSECTION).getArea();
+            if (area > 0) {
+                overlaps.add(new double[] {area, ij[0], ij[1]});
             }
         }
         overlaps.sort((x, y) -> Double.compare(y[0], x[0]));
@@ -68,6 +79,20 @@ final class HoleMatching {
             }
         }
         return new HoleMatching(out.toArray(new int[0][]), usedA, usedB);
+    }
+
+    /**
+     * Whether a vertex of x lies strictly inside y: then so does a neighbourhood of it, which holds part of x's
+     * interior (x's corner there), and the two overlap with positive area.
+     */
+    private static boolean vertexInside(Polygon x, Polygon y) {
+        Coordinate[] ring = y.getExteriorRing().getCoordinates();
+        for (Coordinate c : x.getExteriorRing().getCoordinates()) {
+            if (RayCrossingCounter.locatePointInRing(c, ring) == Location.INTERIOR) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /** Whether hole i of a has a partner in b. */

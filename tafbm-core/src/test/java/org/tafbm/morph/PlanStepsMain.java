@@ -14,16 +14,23 @@ import org.tafbm.testdata.NlsPairs;
 
 /**
  * Throwaway timing harness (not a test): TafbmMorpher.plan's steps, replayed one by one with System.nanoTime
- * around each, over the 574 NLS pairs, several rounds after a warm-up. Prints µs per pair for each step.
+ * (thread CPU time unless -Dwall=true) around each, over the 574 NLS pairs, several rounds after a warm-up. Prints µs per pair for each step.
  */
 public final class PlanStepsMain {
     static final String[] STEPS = {"forMorph", "copies", "centroids", "cleanCcw", "HoleMatching.of", "Gates.of",
         "shell:SideMatcher", "shell:RingPlan.of", "shell:probes", "matchHoles", "oneSided", "TafbmPlan", "total",
-        "(17 at() of shell)"};
+        "(17 at() of shell)", "(clock overhead)"};
     static final long[] T = new long[STEPS.length];
     static long candidates;
     static long probes;
     static final TafbmOptions OPT = TafbmOptions.defaults();
+    /** Thread CPU time (default: the machine is shared, wall time counts other processes' turns) or wall time. */
+    static final boolean WALL = Boolean.getBoolean("wall");
+    static final java.lang.management.ThreadMXBean MX = java.lang.management.ManagementFactory.getThreadMXBean();
+
+    static long now() {
+        return WALL ? System.nanoTime() : MX.getCurrentThreadCpuTime();
+    }
 
     public static void main(String[] args) {
         int rounds = args.length > 0 ? Integer.parseInt(args[0]) : 20;
@@ -49,13 +56,13 @@ public final class PlanStepsMain {
     }
 
     static TafbmPlan plan(Polygon detailed, Polygon generalized) {
-        long t0 = System.nanoTime();
+        long t0 = now();
         Polygon a = MorphInput.forMorph(detailed, "detailed");
         Polygon b = MorphInput.forMorph(generalized, "generalized");
-        long t1 = System.nanoTime();
+        long t1 = now();
         a = (Polygon) a.copy();
         b = (Polygon) b.copy();
-        long t2 = System.nanoTime();
+        long t2 = now();
         GeometryFactory f = a.getFactory();
         double radius = OPT.radiusFor(b.getArea());
         Coordinate centre = a.getCentroid().getCoordinate();
@@ -64,28 +71,28 @@ public final class PlanStepsMain {
         Coordinate none = new Coordinate(0, 0);
         Coordinate[] frames = a.getEnvelopeInternal().intersects(b.getEnvelopeInternal())
                 ? new Coordinate[] {none, moved} : new Coordinate[] {moved, none};
-        long t3 = System.nanoTime();
+        long t3 = now();
         Coordinate[] shellA = Rings.cleanCcw(a.getExteriorRing());
         Coordinate[] shellB = Rings.cleanCcw(b.getExteriorRing());
-        long t4 = System.nanoTime();
+        long t4 = now();
         HoleMatching holes = HoleMatching.of(a, b);
-        long t5 = System.nanoTime();
+        long t5 = now();
         Gates gates = Gates.of(f, a, b, shellA, shellB, holes);
-        long t6 = System.nanoTime();
+        long t6 = now();
         ValidityRepair.ShellMatch shell = matchShell(gates, radius, OPT.angleTolerance(), frames,
                 gates.forced() != null, f, centre);
-        long t7 = System.nanoTime();
+        long t7 = now();
         long keep6 = T[6];
         long keep7 = T[7];
         List<TafbmPlan.MatchedHole> matched = matchHoles(holes, a, b, shell.shift());
         T[6] = keep6;
         T[7] = keep7;
-        long t8 = System.nanoTime();
+        long t8 = now();
         List<OneSidedHole> oneSided = holes.oneSided(a, b, PlanStepsMain::cw, gates.joinedA(), gates.joinedB());
-        long t9 = System.nanoTime();
+        long t9 = now();
         TafbmPlan plan = new TafbmPlan(a, b, shell.plan(), matched, oneSided, gates.closing(shell.plan()),
                 gates.opening(shell.plan()), shell.radius(), shell.angleTolerance());
-        long t10 = System.nanoTime();
+        long t10 = now();
         T[0] += t1 - t0;
         T[1] += t2 - t1;
         T[2] += t3 - t2;
@@ -96,11 +103,13 @@ public final class PlanStepsMain {
         T[10] += t9 - t8;
         T[11] += t10 - t9;
         T[12] += t10 - t0;
-        long s0 = System.nanoTime();
+        long s0 = now();
         for (int k = 0; k < 17; k++) {
             shell.plan().at((k + 0.5) / 17);
         }
-        T[13] += System.nanoTime() - s0;
+        T[13] += now() - s0;
+        long c0 = now();
+        T[14] += now() - c0;
         return plan;
     }
 
@@ -117,9 +126,9 @@ public final class PlanStepsMain {
                         if (first == null) {
                             first = new ValidityRepair.ShellMatch(candidate, radius, delta, frames[0]);
                         }
-                        long s = System.nanoTime();
+                        long s = now();
                         boolean ok = probesValid(candidate, factory);
-                        T[8] += System.nanoTime() - s;
+                        T[8] += now() - s;
                         if (ok) {
                             return new ValidityRepair.ShellMatch(candidate, radius * factor, tolerance, frame);
                         }
@@ -143,15 +152,15 @@ public final class PlanStepsMain {
 
     static RingPlan ringPlan(Coordinate[] ca, Coordinate[] cb, int[] forced, double radius, double delta,
             Coordinate anchor, Coordinate centre, Coordinate shift) {
-        long s0 = System.nanoTime();
+        long s0 = now();
         Coordinate[] moved = new Coordinate[cb.length];
         for (int i = 0; i < cb.length; i++) {
             moved[i] = new Coordinate(cb[i].x + shift.x, cb[i].y + shift.y);
         }
         SideMatching m = new SideMatcher(radius, delta).match(ca, moved, forced);
-        long s1 = System.nanoTime();
+        long s1 = now();
         RingPlan p = RingPlan.of(m, anchor, RingPlan.Pin.CENTRE, centre, shift);
-        long s2 = System.nanoTime();
+        long s2 = now();
         T[6] += s1 - s0;
         T[7] += s2 - s1;
         return p;
