@@ -155,22 +155,28 @@ public final class RingPlan {
 
     /** Non-adjacent output sides (i, j) whose end-vertex boxes overlap, flattened. */
     private static int[] candidatePairs(double[] box, int n) {
+        // each side's box (the union of its end vertices' boxes), once
+        double[] side = new double[4 * n];
+        for (int i = 0; i < n; i++) {
+            int i1 = (i + 1) % n;
+            side[4 * i] = Math.min(box[4 * i], box[4 * i1]);
+            side[4 * i + 1] = Math.min(box[4 * i + 1], box[4 * i1 + 1]);
+            side[4 * i + 2] = Math.max(box[4 * i + 2], box[4 * i1 + 2]);
+            side[4 * i + 3] = Math.max(box[4 * i + 3], box[4 * i1 + 3]);
+        }
         int[] out = new int[16];
         int size = 0;
         for (int i = 0; i < n; i++) {
-            int i1 = (i + 1) % n;
-            double minx = Math.min(box[4 * i], box[4 * i1]);
-            double miny = Math.min(box[4 * i + 1], box[4 * i1 + 1]);
-            double maxx = Math.max(box[4 * i + 2], box[4 * i1 + 2]);
-            double maxy = Math.max(box[4 * i + 3], box[4 * i1 + 3]);
+            double minx = side[4 * i];
+            double miny = side[4 * i + 1];
+            double maxx = side[4 * i + 2];
+            double maxy = side[4 * i + 3];
             for (int j = i + 2; j < n; j++) {
                 if (i == 0 && j == n - 1) {
                     continue;
                 }
-                int j1 = (j + 1) % n;
-                if (Math.max(box[4 * j + 2], box[4 * j1 + 2]) < minx || Math.min(box[4 * j], box[4 * j1]) > maxx
-                        || Math.max(box[4 * j + 3], box[4 * j1 + 3]) < miny
-                        || Math.min(box[4 * j + 1], box[4 * j1 + 1]) > maxy) {
+                if (side[4 * j + 2] < minx || side[4 * j] > maxx || side[4 * j + 3] < miny
+                        || side[4 * j + 1] > maxy) {
                     continue;
                 }
                 if (size + 2 > out.length) {

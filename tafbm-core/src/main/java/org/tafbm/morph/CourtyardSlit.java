@@ -147,8 +147,8 @@ final class CourtyardSlit {
         }
 
         void offer(Slit c, int vertexRank, Coordinate s, Coordinate e) {
-            if (c == null) {
-                return;
+            if (c == null || vertexRank == 0 && rank == 2) {
+                return; // null, or ranked 1 at most against a slit from a vertex: no need for its clearance
             }
             Coordinate[] path = c.path();
             double cl = Double.POSITIVE_INFINITY;
@@ -297,7 +297,8 @@ final class CourtyardSlit {
     private static boolean leavesHole(GeometryFactory f, Candidate cand, Polygon holePolygon) {
         double eps = 1e-6 * Math.sqrt(holePolygon.getArea());
         Coordinate step = new Coordinate(cand.q().x + eps * cand.nx(), cand.q().y + eps * cand.ny());
-        return !holePolygon.covers(f.createPoint(step));
+        // in or on the ring: what covers() decides for a polygon without holes, without building a point
+        return !PointLocation.isInRing(step, holePolygon.getExteriorRing().getCoordinates());
     }
 
     /**
@@ -337,9 +338,12 @@ final class CourtyardSlit {
         }
         for (double t : bendsAlong(q, nx, ny, reach, other)) {
             Coordinate bend = new Coordinate(q.x + t * nx, q.y + t * ny);
+            if (crossesMaterial(f, q, bend, other)) {
+                continue; // the first segment is the same for both turns
+            }
             for (int turn = -1; turn <= 1; turn += 2) {
                 Slit c = cast(shell, holes, -1, -1, -1, bend, -turn * ny, turn * nx);
-                if (c == null || crossesMaterial(f, q, bend, other) || crossesMaterial(f, bend, c.p(), other)) {
+                if (c == null || crossesMaterial(f, bend, c.p(), other)) {
                     continue;
                 }
                 out.add(new Slit(hole, c.shellSide(), c.p(), atVertex < 0 ? side : atVertex, q.copy(),
