@@ -4,9 +4,9 @@ import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
 import org.locationtech.jts.algorithm.Distance;
+import org.locationtech.jts.algorithm.Orientation;
 import org.locationtech.jts.algorithm.PointLocation;
 import org.locationtech.jts.algorithm.RayCrossingCounter;
-import org.locationtech.jts.algorithm.RobustLineIntersector;
 import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Envelope;
 import org.locationtech.jts.geom.Geometry;
@@ -83,6 +83,10 @@ final class CourtyardSlit {
         Coordinate[] h = holes.get(hole);
         Polygon hp = f.createPolygon(closed(h));
         Polygon otherShell = f.createPolygon(other.getExteriorRing().getCoordinates());
+        Coordinate[] ring = other.getExteriorRing().getCoordinates();
+        if (!ringsMeet(h, ring) && RayCrossingCounter.locatePointInRing(h[0], ring) == Location.INTERIOR) {
+            return null; // wholly inside the other end's shell: nothing of it outside, no overlay needed
+        }
         double outside = OverlayNGRobust.overlay(hp, otherShell, OverlayNG.DIFFERENCE).getArea();
         if (!(outside >= OPEN * hp.getArea())) {
             return null;
@@ -220,11 +224,11 @@ final class CourtyardSlit {
     }
 
     /**
-     * Where the segment from→to touches or crosses a side of any ring of the polygon (JTS's robust predicate), as
-     * sorted parameters along it; empty when it meets none.
+     * Where the segment from→to touches or crosses a side of any ring of the polygon, as sorted parameters along it
+     * (approximate: the stretches between them are what counts); empty when it meets none (decided exactly, with
+     * JTS's robust orientation predicate).
      */
     private static double[] crossings(Coordinate from, Coordinate to, Envelope env, Polygon other) {
-        RobustLineIntersector li = new RobustLineIntersector();
         double dx = to.x - from.x;
         double dy = to.y - from.y;
         double l2 = dx * dx + dy * dy;
@@ -233,22 +237,63 @@ final class CourtyardSlit {
         for (int r = 0; r <= other.getNumInteriorRing(); r++) {
             Coordinate[] c = (r == 0 ? other.getExteriorRing() : other.getInteriorRingN(r - 1)).getCoordinates();
             for (int i = 0; i + 1 < c.length; i++) {
-                if (!env.intersects(c[i], c[i + 1])) {
+                Coordinate p0 = c[i];
+                Coordinate p1 = c[i + 1];
+                if (!env.intersects(p0, p1)) {
                     continue;
                 }
-                li.computeIntersection(from, to, c[i], c[i + 1]);
-                for (int k = 0; k < li.getIntersectionNum(); k++) {
-                    Coordinate x = li.getIntersection(k);
-                    if (n == ts.length) {
-                        ts = java.util.Arrays.copyOf(ts, 2 * n);
-                    }
-                    ts[n++] = ((x.x - from.x) * dx + (x.y - from.y) * dy) / l2;
+                if (!meets(from, to, p0, p1)) {
+                    continue;
+                }
+                boolean collinear = Orientation.index(from, to, p0) == 0 && Orientation.index(from, to, p1) == 0;
+                if (n + 2 > ts.length) {
+                    ts = java.util.Arrays.copyOf(ts, 2 * ts.length);
+                }
+                if (collinear) { // the overlap's ends: the side's ends, clamped to the segment
+                    ts[n++] = ((p0.x - from.x) * dx + (p0.y - from.y) * dy) / l2;
+                    ts[n++] = ((p1.x - from.x) * dx + (p1.y - from.y) * dy) / l2;
+                } else {
+                    double ex = p1.x - p0.x;
+                    double ey = p1.y - p0.y;
+                    double den = dx * ey - dy * ex;
+                    ts[n++] = den == 0 ? 0 : ((p0.x - from.x) * ey - (p0.y - from.y) * ex) / den;
                 }
             }
         }
         ts = java.util.Arrays.copyOf(ts, n);
         java.util.Arrays.sort(ts);
         return ts;
+    }
+
+    /** Whether the segments ab and pq touch or cross (JTS's robust orientation predicate). */
+    private static boolean meets(Coordinate a, Coordinate b, Coordinate p, Coordinate q) {
+        int o1 = Orientation.index(a, b, p);
+        int o2 = Orientation.index(a, b, q);
+        int o3 = Orientation.index(p, q, a);
+        int o4 = Orientation.index(p, q, b);
+        return o1 * o2 < 0 && o3 * o4 < 0 || o1 == 0 && within(a, b, p) || o2 == 0 && within(a, b, q)
+                || o3 == 0 && within(p, q, a) || o4 == 0 && within(p, q, b);
+    }
+
+    /** Whether an open ring and a closed one touch or cross anywhere. */
+    private static boolean ringsMeet(Coordinate[] open, Coordinate[] closed) {
+        for (int i = 0; i < open.length; i++) {
+            Coordinate a = open[i];
+            Coordinate b = open[(i + 1) % open.length];
+            Envelope env = new Envelope(a, b);
+            for (int j = 0; j + 1 < closed.length; j++) {
+                if (env.intersects(closed[j], closed[j + 1]) && meets(a, b, closed[j], closed[j + 1])) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+
+    /** Whether c, collinear with a and b, lies on the segment ab. */
+    private static boolean within(Coordinate a, Coordinate b, Coordinate c) {
+        return Math.min(a.x, b.x) <= c.x && c.x <= Math.max(a.x, b.x) && Math.min(a.y, b.y) <= c.y
+                && c.y <= Math.max(a.y, b.y);
     }
 
     /**

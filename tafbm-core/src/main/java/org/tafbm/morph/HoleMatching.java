@@ -4,7 +4,9 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.function.Function;
 import org.locationtech.jts.algorithm.RayCrossingCounter;
+import org.locationtech.jts.algorithm.RobustLineIntersector;
 import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.Envelope;
 import org.locationtech.jts.geom.GeometryFactory;
 import org.locationtech.jts.geom.LinearRing;
 import org.locationtech.jts.geom.Location;
@@ -61,7 +63,11 @@ final class HoleMatching {
             // a lone candidate needs no area, only whether it is positive: so when a vertex of one hole lies
             // strictly inside the other; OverlayNGRobust (JTS's overlay with snapping fallbacks, no
             // TopologyException on valid rings) otherwise
-            double area = near.size() == 1 && (vertexInside(x, y) || vertexInside(y, x)) ? 1
+            boolean inside = vertexInside(x, y) || vertexInside(y, x);
+            if (!inside && !boundariesMeet(x, y)) {
+                continue; // disjoint: neither holds a vertex of the other and their rings do not meet
+            }
+            double area = near.size() == 1 && inside ? 1
                     : OverlayNGRobust.overlay(x, y, OverlayNG.INTERSECTION).getArea();
             if (area > 0) {
                 overlaps.add(new double[] {area, ij[0], ij[1]});
@@ -90,6 +96,25 @@ final class HoleMatching {
         for (Coordinate c : x.getExteriorRing().getCoordinates()) {
             if (RayCrossingCounter.locatePointInRing(c, ring) == Location.INTERIOR) {
                 return true;
+            }
+        }
+        return false;
+    }
+
+    /** Whether the shells of x and y touch or cross (JTS's robust segment intersection test). */
+    private static boolean boundariesMeet(Polygon x, Polygon y) {
+        Coordinate[] r = x.getExteriorRing().getCoordinates();
+        Coordinate[] s = y.getExteriorRing().getCoordinates();
+        RobustLineIntersector li = new RobustLineIntersector();
+        for (int i = 0; i + 1 < r.length; i++) {
+            Envelope e = new Envelope(r[i], r[i + 1]);
+            for (int j = 0; j + 1 < s.length; j++) {
+                if (e.intersects(s[j], s[j + 1])) {
+                    li.computeIntersection(r[i], r[i + 1], s[j], s[j + 1]);
+                    if (li.hasIntersection()) {
+                        return true;
+                    }
+                }
             }
         }
         return false;
