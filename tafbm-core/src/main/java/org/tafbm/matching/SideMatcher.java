@@ -1,8 +1,6 @@
 package org.tafbm.matching;
 
-import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.List;
 import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Envelope;
 import org.locationtech.jts.index.strtree.STRtree;
@@ -236,15 +234,10 @@ public final class SideMatcher {
         final boolean[] inserted;
         final int[] split;
 
-        private Cut(List<Coordinate> vertices, List<Integer> source, List<Boolean> inserted, int[] split) {
-            int n = vertices.size();
-            this.vertices = vertices.toArray(new Coordinate[0]);
-            this.source = new int[n];
-            this.inserted = new boolean[n];
-            for (int i = 0; i < n; i++) {
-                this.source[i] = source.get(i);
-                this.inserted[i] = inserted.get(i);
-            }
+        private Cut(Coordinate[] vertices, int[] source, boolean[] inserted, int size, int[] split) {
+            this.vertices = Arrays.copyOf(vertices, size);
+            this.source = Arrays.copyOf(source, size);
+            this.inserted = Arrays.copyOf(inserted, size);
             this.split = split;
         }
 
@@ -255,52 +248,54 @@ public final class SideMatcher {
             double perimeter = cum[n];
             double[] rel = new double[n];
             int first = relativeArcs(cum, origin, eps, rel);
-            List<Coordinate> verts = new ArrayList<>(n + m);
-            List<Integer> source = new ArrayList<>(n + m);
-            List<Boolean> inserted = new ArrayList<>(n + m);
-            List<Double> at = new ArrayList<>(n + m);
+            // at most the origin, every vertex of a and every split point
+            Coordinate[] verts = new Coordinate[n + m + 1];
+            int[] source = new int[n + m + 1];
+            boolean[] inserted = new boolean[n + m + 1];
+            double[] at = new double[n + m + 1];
+            int size = 0;
             int[] split = new int[m];
             int jj = 0;
             // origin itself may lie inside a side: the side just before the first vertex
             int prevSide = (first - 1 + n) % n;
             if (rel[first] > eps) {
-                verts.add(pointAt(a, cum, prevSide, origin));
-                source.add(prevSide);
-                inserted.add(true);
-                at.add(0.0);
+                verts[size] = pointAt(a, cum, prevSide, origin);
+                source[size] = prevSide;
+                inserted[size] = true;
+                at[size++] = 0.0;
             }
             for (int step = 0; step <= n; step++) {
                 double vr = step < n ? rel[(first + step) % n] : perimeter;
                 // split points strictly before this vertex, inserted inside the side that leads to it
                 while (jj < m && t[jj] < vr - eps) {
                     double tj = t[jj];
-                    if (!at.isEmpty() && Math.abs(at.get(at.size() - 1) - tj) <= eps) {
-                        split[jj++] = verts.size() - 1;
+                    if (size > 0 && Math.abs(at[size - 1] - tj) <= eps) {
+                        split[jj++] = size - 1;
                         continue;
                     }
                     int carrier = (first + step - 1 + n) % n;
-                    verts.add(pointAt(a, cum, carrier, origin + tj));
-                    source.add(carrier);
-                    inserted.add(true);
-                    at.add(tj);
-                    split[jj++] = verts.size() - 1;
+                    verts[size] = pointAt(a, cum, carrier, origin + tj);
+                    source[size] = carrier;
+                    inserted[size] = true;
+                    at[size++] = tj;
+                    split[jj++] = size - 1;
                 }
                 if (step == n) {
                     break;
                 }
                 int side = (first + step) % n;
-                verts.add(a[side].copy());
-                source.add(side);
-                inserted.add(false);
-                at.add(vr);
+                verts[size] = a[side].copy();
+                source[size] = side;
+                inserted[size] = false;
+                at[size++] = vr;
                 while (jj < m && Math.abs(t[jj] - vr) <= eps) {
-                    split[jj++] = verts.size() - 1;
+                    split[jj++] = size - 1;
                 }
             }
             while (jj < m) {
-                split[jj++] = verts.size(); // at the very end of the ring: empty tail subsets
+                split[jj++] = size; // at the very end of the ring: empty tail subsets
             }
-            return new Cut(verts, source, inserted, split);
+            return new Cut(verts, source, inserted, size, split);
         }
 
         /** a's vertices' arc positions relative to the origin (into rel); returns the first vertex from it. */

@@ -161,12 +161,6 @@ public final class TafbmMorpher implements MorphStrategy {
                 gates.opening(shell.plan()), shell.radius(), shell.angleTolerance());
     }
 
-    private RingPlan ringPlan(LinearRing ra, LinearRing rb, double radius, double delta, Coordinate anchor,
-            Coordinate centre, Coordinate shift, String what) {
-        return ringPlan(cleaned(ra, "detailed", what), cleaned(rb, "generalized", what), null, radius, delta,
-                anchor, centre, shift);
-    }
-
     /** A ring's open, counter-clockwise vertices without repeats or collinear vertices; three at least. */
     private static Coordinate[] cleaned(LinearRing r, String role, String what) {
         Coordinate[] c = Rings.cleanCcw(r);
@@ -196,9 +190,11 @@ public final class TafbmMorpher implements MorphStrategy {
             LinearRing holeB = b.getInteriorRingN(ij[1]);
             double radius = options.radiusFor(f.createPolygon(holeB.getCoordinates()).getArea());
             Coordinate centre = f.createPolygon(holeA.getCoordinates()).getCentroid().getCoordinate();
-            RingPlan plan = ringPlan(holeA, holeB, radius, options.angleTolerance(), null, centre, shift,
-                    "hole " + ij[0]);
-            matched.add(new TafbmPlan.MatchedHole(plan, cw(holeA), cw(holeB)));
+            // cleaned once for the matching and for the plan's closed, clockwise end rings (as cw() makes them)
+            Coordinate[] ca = cleaned(holeA, "detailed", "hole " + ij[0]);
+            Coordinate[] cb = cleaned(holeB, "generalized", "hole " + ij[0]);
+            RingPlan plan = ringPlan(ca, cb, null, radius, options.angleTolerance(), null, centre, shift);
+            matched.add(new TafbmPlan.MatchedHole(plan, Rings.closed(ca, false), Rings.closed(cb, false)));
         }
         return matched;
     }
