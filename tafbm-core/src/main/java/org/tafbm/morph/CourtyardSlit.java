@@ -3,10 +3,16 @@ package org.tafbm.morph;
 import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
+import org.locationtech.jts.algorithm.Distance;
+import org.locationtech.jts.algorithm.Orientation;
+import org.locationtech.jts.algorithm.PointLocation;
+import org.locationtech.jts.algorithm.RayCrossingCounter;
 import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.Envelope;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.GeometryFactory;
 import org.locationtech.jts.geom.LineString;
+import org.locationtech.jts.geom.Location;
 import org.locationtech.jts.geom.Polygon;
 import org.locationtech.jts.operation.overlayng.OverlayNG;
 import org.locationtech.jts.operation.overlayng.OverlayNGRobust;
@@ -77,6 +83,10 @@ final class CourtyardSlit {
         Coordinate[] h = holes.get(hole);
         Polygon hp = f.createPolygon(closed(h));
         Polygon otherShell = f.createPolygon(other.getExteriorRing().getCoordinates());
+        Coordinate[] ring = other.getExteriorRing().getCoordinates();
+        if (!ringsMeet(h, ring) && RayCrossingCounter.locatePointInRing(h[0], ring) == Location.INTERIOR) {
+            return null; // wholly inside the other end's shell: nothing of it outside, no overlay needed
+        }
         double outside = OverlayNGRobust.overlay(hp, otherShell, OverlayNG.DIFFERENCE).getArea();
         if (!(outside >= OPEN * hp.getArea())) {
             return null;
@@ -141,8 +151,8 @@ final class CourtyardSlit {
         }
 
         void offer(Slit c, int vertexRank, Coordinate s, Coordinate e) {
-            if (c == null) {
-                return;
+            if (c == null || vertexRank == 0 && rank == 2) {
+                return; // null, or ranked 1 at most against a slit from a vertex: no need for its clearance
             }
             Coordinate[] path = c.path();
             double cl = Double.POSITIVE_INFINITY;
@@ -194,15 +204,146 @@ final class CourtyardSlit {
     }
 
     private static boolean crossesMaterial(GeometryFactory f, Coordinate from, Coordinate to, Polygon other) {
+        // where the segment meets no side of other, it lies wholly inside or wholly outside: no overlay needed
+        Envelope env = new Envelope(from, to);
+        if (!env.intersects(other.getEnvelopeInternal())) {
+            return false;
+        }
+        if (!from.equals2D(to)) {
+            double[] ts = crossings(from, to, env, other);
+            if (ts.length == 0) {
+                return PointLocation.isInRing(from, other.getExteriorRing().getCoordinates())
+                        && !inAnyHole(from, other);
+            }
+            if (clearlyInside(from, to, ts, other)) {
+                return true; // a stretch of at least 1e-6 of it runs inside: far above the overlay's 1e-9
+            }
+        }
         LineString seg = f.createLineString(new Coordinate[] {from, to});
         return OverlayNGRobust.overlay(seg, other, OverlayNG.INTERSECTION).getLength() > 1e-9 * seg.getLength();
+    }
+
+    /**
+     * Where the segment from→to touches or crosses a side of any ring of the polygon, as sorted parameters along it
+     * (approximate: the stretches between them are what counts); empty when it meets none (decided exactly, with
+     * JTS's robust orientation predicate).
+     */
+    private static double[] crossings(Coordinate from, Coordinate to, Envelope env, Polygon other) {
+        double dx = to.x - from.x;
+        double dy = to.y - from.y;
+        double l2 = dx * dx + dy * dy;
+        double[] ts = new double[8];
+        int n = 0;
+        for (int r = 0; r <= other.getNumInteriorRing(); r++) {
+            Coordinate[] c = (r == 0 ? other.getExteriorRing() : other.getInteriorRingN(r - 1)).getCoordinates();
+            for (int i = 0; i + 1 < c.length; i++) {
+                Coordinate p0 = c[i];
+                Coordinate p1 = c[i + 1];
+                if (!env.intersects(p0, p1)) {
+                    continue;
+                }
+                if (!meets(from, to, p0, p1)) {
+                    continue;
+                }
+                boolean collinear = Orientation.index(from, to, p0) == 0 && Orientation.index(from, to, p1) == 0;
+                if (n + 2 > ts.length) {
+                    ts = java.util.Arrays.copyOf(ts, 2 * ts.length);
+                }
+                if (collinear) { // the overlap's ends: the side's ends, clamped to the segment
+                    ts[n++] = ((p0.x - from.x) * dx + (p0.y - from.y) * dy) / l2;
+                    ts[n++] = ((p1.x - from.x) * dx + (p1.y - from.y) * dy) / l2;
+                } else {
+                    double ex = p1.x - p0.x;
+                    double ey = p1.y - p0.y;
+                    double den = dx * ey - dy * ex;
+                    ts[n++] = den == 0 ? 0 : ((p0.x - from.x) * ey - (p0.y - from.y) * ex) / den;
+                }
+            }
+        }
+        ts = java.util.Arrays.copyOf(ts, n);
+        java.util.Arrays.sort(ts);
+        return ts;
+    }
+
+    /** Whether the segments ab and pq touch or cross (JTS's robust orientation predicate). */
+    private static boolean meets(Coordinate a, Coordinate b, Coordinate p, Coordinate q) {
+        int o1 = Orientation.index(a, b, p);
+        int o2 = Orientation.index(a, b, q);
+        int o3 = Orientation.index(p, q, a);
+        int o4 = Orientation.index(p, q, b);
+        return o1 * o2 < 0 && o3 * o4 < 0 || o1 == 0 && within(a, b, p) || o2 == 0 && within(a, b, q)
+                || o3 == 0 && within(p, q, a) || o4 == 0 && within(p, q, b);
+    }
+
+    /** Whether an open ring and a closed one touch or cross anywhere. */
+    private static boolean ringsMeet(Coordinate[] open, Coordinate[] closed) {
+        for (int i = 0; i < open.length; i++) {
+            Coordinate a = open[i];
+            Coordinate b = open[(i + 1) % open.length];
+            Envelope env = new Envelope(a, b);
+            for (int j = 0; j + 1 < closed.length; j++) {
+                if (env.intersects(closed[j], closed[j + 1]) && meets(a, b, closed[j], closed[j + 1])) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+
+    /** Whether c, collinear with a and b, lies on the segment ab. */
+    private static boolean within(Coordinate a, Coordinate b, Coordinate c) {
+        return Math.min(a.x, b.x) <= c.x && c.x <= Math.max(a.x, b.x) && Math.min(a.y, b.y) <= c.y
+                && c.y <= Math.max(a.y, b.y);
+    }
+
+    /**
+     * Whether a stretch of the segment between two neighbouring crossings (or an end), at least 1e-6 of its length,
+     * has its middle strictly inside the polygon: then all of that stretch is (it meets no ring in between).
+     */
+    private static boolean clearlyInside(Coordinate from, Coordinate to, double[] ts, Polygon other) {
+        double prev = 0;
+        for (int k = 0; k <= ts.length; k++) {
+            double t = k < ts.length ? Math.min(1, Math.max(0, ts[k])) : 1;
+            if (t - prev >= 1e-6) {
+                double m = (prev + t) / 2;
+                Coordinate c = new Coordinate(from.x + m * (to.x - from.x), from.y + m * (to.y - from.y));
+                if (strictlyInside(c, other)) {
+                    return true;
+                }
+            }
+            prev = Math.max(prev, t);
+        }
+        return false;
+    }
+
+    private static boolean strictlyInside(Coordinate c, Polygon p) {
+        if (RayCrossingCounter.locatePointInRing(c, p.getExteriorRing().getCoordinates()) != Location.INTERIOR) {
+            return false;
+        }
+        for (int r = 0; r < p.getNumInteriorRing(); r++) {
+            if (RayCrossingCounter.locatePointInRing(c, p.getInteriorRingN(r).getCoordinates())
+                    != Location.EXTERIOR) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    private static boolean inAnyHole(Coordinate c, Polygon p) {
+        for (int r = 0; r < p.getNumInteriorRing(); r++) {
+            if (PointLocation.isInRing(c, p.getInteriorRingN(r).getCoordinates())) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /** Whether a vertex candidate leaves its hole outwards (not at a reflex corner, into the hole). */
     private static boolean leavesHole(GeometryFactory f, Candidate cand, Polygon holePolygon) {
         double eps = 1e-6 * Math.sqrt(holePolygon.getArea());
         Coordinate step = new Coordinate(cand.q().x + eps * cand.nx(), cand.q().y + eps * cand.ny());
-        return !holePolygon.covers(f.createPoint(step));
+        // in or on the ring: what covers() decides for a polygon without holes, without building a point
+        return !PointLocation.isInRing(step, holePolygon.getExteriorRing().getCoordinates());
     }
 
     /**
@@ -242,9 +383,12 @@ final class CourtyardSlit {
         }
         for (double t : bendsAlong(q, nx, ny, reach, other)) {
             Coordinate bend = new Coordinate(q.x + t * nx, q.y + t * ny);
+            if (crossesMaterial(f, q, bend, other)) {
+                continue; // the first segment is the same for both turns
+            }
             for (int turn = -1; turn <= 1; turn += 2) {
                 Slit c = cast(shell, holes, -1, -1, -1, bend, -turn * ny, turn * nx);
-                if (c == null || crossesMaterial(f, q, bend, other) || crossesMaterial(f, bend, c.p(), other)) {
+                if (c == null || crossesMaterial(f, bend, c.p(), other)) {
                     continue;
                 }
                 out.add(new Slit(hole, c.shellSide(), c.p(), atVertex < 0 ? side : atVertex, q.copy(),
@@ -363,13 +507,21 @@ final class CourtyardSlit {
         }
     }
 
-    /** The least distance from the slit's inner points to the other end's boundary. */
+    /**
+     * The least distance from the slit's inner points to the other end's boundary: the least point-segment
+     * distance over the boundary's sides, the value {@code boundary.distance(point)} gives, without its allocation.
+     */
     private static double clearance(GeometryFactory f, Coordinate q, Coordinate p, Geometry boundary) {
         double least = Double.POSITIVE_INFINITY;
         for (int k = 1; k < SAMPLES; k++) {
             double t = k / (double) SAMPLES;
             Coordinate c = new Coordinate(q.x + t * (p.x - q.x), q.y + t * (p.y - q.y));
-            least = Math.min(least, boundary.distance(f.createPoint(c)));
+            for (int r = 0; r < boundary.getNumGeometries(); r++) {
+                Coordinate[] line = boundary.getGeometryN(r).getCoordinates();
+                for (int i = 0; i + 1 < line.length; i++) {
+                    least = Math.min(least, Distance.pointToSegment(c, line[i], line[i + 1]));
+                }
+            }
         }
         return least;
     }
