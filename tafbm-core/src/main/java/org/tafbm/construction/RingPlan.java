@@ -533,7 +533,9 @@ public final class RingPlan {
      * where its walls met: v4 and v3 are dropped, as they have all but merged into v1 and v2, and v1 (v2) too when
      * mergeP (mergeQ) is 1, for a slit end inside a side, so that the side runs straight through. Rings are closed,
      * the shell counter-clockwise, the holes clockwise, collinear and vanished vertices left out as in {@link #at};
-     * {@code null} when the closure correction would flip a side. Allocates working arrays of the plan's size.
+     * {@code null} when the closure correction would flip a side. A cut with a seventh entry 0 is a spike (walls
+     * out to a tip and back, {v1, v2, v2, v4, 1, 0, 0}): it is dropped from the shell like a slit and leaves no
+     * hole (rings holds the holes of the other cuts, in order). Allocates working arrays of the plan's size.
      */
     public Coordinate[][] atCut(double g, int[][] cuts) {
         int n = p.length;
@@ -564,16 +566,29 @@ public final class RingPlan {
                 order[size++] = v;
             }
         }
-        Coordinate[][] rings = new Coordinate[cuts.length + 1][];
+        int holes = 0;
+        for (int[] c : cuts) {
+            holes += hasHole(c) ? 1 : 0;
+        }
+        Coordinate[][] rings = new Coordinate[holes + 1][];
         rings[0] = ringOf(order, size, xs, ys, junction);
-        for (int k = 0; k < cuts.length; k++) {
+        int hole = 1;
+        for (int[] c : cuts) {
+            if (!hasHole(c)) {
+                continue;
+            }
             size = 0;
-            for (int v = cuts[k][5] == 1 ? (cuts[k][1] + 1) % n : cuts[k][1]; v != cuts[k][2]; v = (v + 1) % n) {
+            for (int v = c[5] == 1 ? (c[1] + 1) % n : c[1]; v != c[2]; v = (v + 1) % n) {
                 order[size++] = v;
             }
-            rings[k + 1] = ringOf(order, size, xs, ys, junction);
+            rings[hole++] = ringOf(order, size, xs, ys, junction);
         }
         return rings;
+    }
+
+    /** Whether a cut leaves a hole: a slit's does, a spike's (a seventh entry 0) does not. */
+    private static boolean hasHole(int[] cut) {
+        return cut.length < 7 || cut[6] != 0;
     }
 
     /** The closed ring through the listed plan vertices, without collinear (non-junction) or vanished ones. */

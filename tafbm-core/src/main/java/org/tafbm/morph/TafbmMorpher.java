@@ -151,20 +151,28 @@ public final class TafbmMorpher implements MorphStrategy {
         Coordinate[] shellB = cleaned(b.getExteriorRing(), "generalized", "shell");
         HoleMatching holes = HoleMatching.of(a, b);
         Gates gates = Gates.of(f, a, b, shellA, shellB, holes);
-        ValidityRepair.ShellMatch shell = ValidityRepair.matchShell(
+        // a's slots that b fills close across their width (SlotSpike); courtyard gates take precedence
+        SlotSpike.Spiked spikes = gates.forced() == null ? SlotSpike.of(f, shellA, shellB) : null;
+        ValidityRepair.ShellMatch spiked = spikes == null ? null : spikedShell(shellA, spikes, radius, anchor,
+                centre, frames[0], f);
+        ValidityRepair.ShellMatch shell = spiked != null ? spiked : ValidityRepair.matchShell(
                 (r, delta, shift, forced) -> ringPlan(gates.ringA(), gates.ringB(), forced ? gates.forced() : null, r,
                         delta, anchor, centre, shift), radius, options.angleTolerance(), frames, gates.forced() != null,
                 f);
         List<TafbmPlan.MatchedHole> matched = matchHoles(holes, a, b, shell.shift());
         List<OneSidedHole> oneSided = holes.oneSided(a, b, TafbmMorpher::cw, gates.joinedA(), gates.joinedB());
-        return new TafbmPlan(a, b, shell.plan(), matched, oneSided, gates.closing(shell.plan()),
+        return new TafbmPlan(a, b, shell.plan(), matched, oneSided,
+                spiked != null ? spikes.cuts(shell.plan()) : gates.closing(shell.plan()),
                 gates.opening(shell.plan()), shell.radius(), shell.angleTolerance());
     }
 
-    private RingPlan ringPlan(LinearRing ra, LinearRing rb, double radius, double delta, Coordinate anchor,
-            Coordinate centre, Coordinate shift, String what) {
-        return ringPlan(cleaned(ra, "detailed", what), cleaned(rb, "generalized", what), null, radius, delta,
-                anchor, centre, shift);
+    /** The shell's plan with its slots' spikes, matched with r and δ as given; null when a probe is not simple. */
+    private ValidityRepair.ShellMatch spikedShell(Coordinate[] shellA, SlotSpike.Spiked spikes, double radius,
+            Coordinate anchor, Coordinate centre, Coordinate shift, GeometryFactory f) {
+        RingPlan plan = ringPlan(shellA, spikes.ring(), spikes.forced(), radius, options.angleTolerance(), anchor,
+                centre, shift);
+        return ValidityRepair.probesValid(plan, f) ? new ValidityRepair.ShellMatch(plan, radius,
+                options.angleTolerance(), shift) : null;
     }
 
     /** A ring's open, counter-clockwise vertices without repeats or collinear vertices; three at least. */
@@ -196,9 +204,16 @@ public final class TafbmMorpher implements MorphStrategy {
             LinearRing holeB = b.getInteriorRingN(ij[1]);
             double radius = options.radiusFor(f.createPolygon(holeB.getCoordinates()).getArea());
             Coordinate centre = f.createPolygon(holeA.getCoordinates()).getCentroid().getCoordinate();
-            RingPlan plan = ringPlan(holeA, holeB, radius, options.angleTolerance(), null, centre, shift,
-                    "hole " + ij[0]);
-            matched.add(new TafbmPlan.MatchedHole(plan, cw(holeA), cw(holeB)));
+            Coordinate[] ca = cleaned(holeA, "detailed", "hole " + ij[0]);
+            Coordinate[] cb = cleaned(holeB, "generalized", "hole " + ij[0]);
+            RingPlan plan = ringPlan(ca, cb, null, radius, options.angleTolerance(), null, centre, shift);
+            // an arm of a's courtyard that b's does not have closes across its width, as a slot of the shell does
+            SlotSpike.Spiked spikes = SlotSpike.of(f, ca, cb);
+            RingPlan spiked = spikes == null ? null : ringPlan(ca, spikes.ring(), spikes.forced(), radius,
+                    options.angleTolerance(), null, centre, shift);
+            boolean useSpikes = spiked != null && ValidityRepair.probesValid(spiked, f);
+            matched.add(new TafbmPlan.MatchedHole(useSpikes ? spiked : plan, cw(holeA), cw(holeB),
+                    useSpikes ? spikes.cuts(spiked) : new int[0][]));
         }
         return matched;
     }

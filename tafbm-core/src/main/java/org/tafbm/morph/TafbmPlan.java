@@ -69,7 +69,15 @@ public final class TafbmPlan extends PairPlan {
      * A hole matched between a and b: its TAFBM plan, and its two ends (closed, clockwise) as the stand-in where
      * the construction is not simple at some g (the nearer end, shrunk to fit by the hole repair).
      */
-    record MatchedHole(RingPlan plan, Coordinate[] ofA, Coordinate[] ofB) {
+    record MatchedHole(RingPlan plan, Coordinate[] ofA, Coordinate[] ofB, int[][] spikes) {
+        /** The hole's ring at g (closed, counter-clockwise as built): its slots' spikes cut away below GATE. */
+        Coordinate[] at(double g) {
+            if (spikes.length == 0 || g >= GATE) {
+                return plan.at(g);
+            }
+            Coordinate[][] cut = plan.atCut(g, spikes);
+            return cut == null ? null : cut[0];
+        }
     }
 
     /** The match radius r the shell's segmentation used (smaller than the option's when the shell was rematched). */
@@ -101,7 +109,11 @@ public final class TafbmPlan extends PairPlan {
      * so that a's notch morphs into them; they are holes of the result for g &lt; {@link #GATE}.
      */
     public int closingGates() {
-        return closing.length;
+        int gates = 0;
+        for (int[] c : closing) {
+            gates += c.length < 7 || c[6] != 0 ? 1 : 0; // a slot's spike (SlotSpike) is cut too, but is no gate
+        }
+        return gates;
     }
 
     /** Courtyards whose gate opens: holes of a that are notches in b; holes of the result for g &gt; 1 − GATE. */
@@ -183,7 +195,7 @@ public final class TafbmPlan extends PairPlan {
     private boolean matchedHolesAt(double g, Coordinate[][] rings) {
         boolean broken = false;
         for (int i = 0; i < matchedHoles.length; i++) {
-            Coordinate[] c = matchedHoles[i].plan().at(g);
+            Coordinate[] c = matchedHoles[i].at(g);
             if (c == null || !matchedHoles[i].plan().isSimple(c, factory)) {
                 broken = true;
                 rings[i] = copy(g >= 0.5 ? matchedHoles[i].ofA() : matchedHoles[i].ofB()); // results own their points

@@ -90,7 +90,7 @@ final class ValidityRepair {
     }
 
     /** Whether the shell's construction is simple at every probe (a cheap plan-time check; evaluate checks all). */
-    private static boolean probesValid(RingPlan plan, GeometryFactory factory) {
+    static boolean probesValid(RingPlan plan, GeometryFactory factory) {
         for (double g : PROBES) {
             Coordinate[] c = plan.at(g);
             if (c == null || !Validity.isSimpleShell(c, factory)) {

@@ -1,0 +1,94 @@
+package org.tafbm.morph;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import org.junit.jupiter.api.Test;
+import org.locationtech.jts.algorithm.distance.DiscreteHausdorffDistance;
+import org.locationtech.jts.geom.Geometry;
+import org.locationtech.jts.geom.Polygon;
+import org.locationtech.jts.geom.util.AffineTransformation;
+import org.locationtech.jts.operation.valid.IsValidOp;
+import org.tafbm.testdata.NlsPairs;
+import org.tafbm.testdata.Shapes;
+
+/**
+ * A slot of a that b fills (a notch much longer than wide) closes across its width ({@link SlotSpike}): its long
+ * walls move towards each other instead of its end wall travelling its whole length, so the step between
+ * neighbouring g stays a small multiple of 0.01 × Hausdorff(a, b) (issue 12, item 3).
+ */
+class SlotClosureTest {
+    private static final TafbmMorpher MORPHER = new TafbmMorpher();
+
+    /**
+     * The largest step between g = k/100 and (k+1)/100 as a multiple of 0.01 × Hausdorff(a, b) (regions), with
+     * every result valid and regular and both ends exact.
+     */
+    private static double worstStepRatio(Polygon a, Polygon b) {
+        TafbmPlan plan = MORPHER.plan(a, b);
+        double hab = Shapes.regionHausdorff(a, b, 1.0);
+        double worst = 0;
+        Polygon previous = null;
+        for (int k = 0; k <= 100; k++) {
+            MorphResult r = plan.evaluate(k / 100.0);
+            assertThat(r.isFallback()).as(r.toString()).isFalse();
+            assertThat(IsValidOp.isValid(r.geometry())).as(r.toString()).isTrue();
+            if (previous != null) {
+                worst = Math.max(worst, Shapes.regionHausdorff(previous, r.geometry(), 1.0) / (0.01 * hab));
+            }
+            previous = r.geometry();
+        }
+        // just above b the spike is cut away: the construction lands on b, not on b with a zero-width spike
+        // (a spike left in would put its tip the slot's length from b's boundary)
+        assertThat(DiscreteHausdorffDistance.distance(plan.evaluate(1e-12).geometry(), b))
+                .isLessThanOrEqualTo(1e-9 * Math.sqrt(b.getArea()));
+        assertThat(plan.at(1).equalsExact(a)).isTrue();
+        assertThat(plan.at(0).equalsExact(b)).isTrue();
+        return worst;
+    }
+
+    /**
+     * NLS 416821340: a 34 m long, 10 m wide notch at the foot of a's L that b fills. Its end used to travel the
+     * notch's length, 5.86 × 0.01 × Hausdorff(a, b) per step at g = 0; closed across its width, 1.15.
+     */
+    @Test
+    void aRealNotchThatBFillsClosesAcrossItsWidth() {
+        NlsPairs.Pair p = NlsPairs.byId("416821340");
+        assertThat(worstStepRatio(p.detailed(), p.generalized())).isLessThan(1.5);
+    }
+
+    /** NLS -2056195325: a 6 m slot in the west wall of a small building (3.49 before, 1.00 now). */
+    @Test
+    void aSmallRealSlotClosesAcrossItsWidth() {
+        NlsPairs.Pair p = NlsPairs.byId("-2056195325");
+        assertThat(worstStepRatio(p.detailed(), p.generalized())).isLessThan(1.5);
+    }
+
+    /**
+     * A 40 × 20 m block with a 30 m long, 4 m wide slot from its west side, rotated and placed in EPSG:3067; b is
+     * the block. Hausdorff(a, b) is the slot's half-width, 2 m; shortened along its length the slot's end would move
+     * 15 times that per step. The slot's walls keep their directions: every corner stays right.
+     */
+    @Test
+    void aLongSlotClosesAcrossItsWidthKeepingItsRightAngles() {
+        Polygon a = placed("POLYGON ((0 0, 40 0, 40 20, 0 20, 0 12, 30 12, 30 8, 0 8, 0 0))");
+        Polygon b = placed("POLYGON ((0 0, 40 0, 40 20, 0 20, 0 0))");
+        assertThat(worstStepRatio(a, b)).isLessThan(1.5);
+        TafbmPlan plan = MORPHER.plan(a, b);
+        for (int k = 1; k < 100; k++) {
+            assertThat(Shapes.maxCornerDeviation(plan.at(k / 100.0), 0)).as("g=" + k / 100.0).isLessThan(0.01);
+        }
+        // half-way the slot is still open next to its end wall (shortened, its end would be at x = 15)
+        Polygon half = plan.at(0.5);
+        assertThat(half.contains(placed("POLYGON ((28.5 9.5, 29.5 9.5, 29.5 10.5, 28.5 10.5, 28.5 9.5))")))
+                .isFalse();
+        assertThat(half.intersects(placed("POLYGON ((28.5 9.5, 29.5 9.5, 29.5 10.5, 28.5 10.5, 28.5 9.5))")
+                .getCentroid())).isFalse();
+    }
+
+    private static Polygon placed(String wkt) {
+        Geometry g = Shapes.polygon(wkt);
+        AffineTransformation t = AffineTransformation.rotationInstance(Math.toRadians(28)).translate(385_000,
+                6_672_000);
+        return (Polygon) NlsPairs.FACTORY.createGeometry(t.transform(g));
+    }
+}
