@@ -17,20 +17,26 @@ import org.locationtech.jts.operation.overlayng.OverlayNGRobust;
 import org.tafbm.construction.RingPlan;
 
 /**
- * A slot of a that b fills, closed across its width: a notch of a's ring that b's material covers (or an arm of a
- * ring that b's ring cuts off, such as an arm of a courtyard that b's courtyard does not have) much longer than
- * wide. The paper's construction shortens it along its length (its walls are heterogeneous and shrink), so its end
- * travels the slot's whole length while Hausdorff(a, b) sees only half its width. Here b's ring is given a
- * zero-width spike, out and back, from the middle of the slot's mouth P to the middle of its end wall T, and the
- * spike's corners are matched to the slot's (P to the mouth's corners, T to the end wall's first corner): the long
- * walls stay homogeneous sides, keep their directions and move towards each other while the end wall shrinks, so
- * the slot closes across its width. Near b (g &lt; {@link TafbmPlan#GATE}) the spike is cut away
- * ({@link RingPlan#atCut}: a cut without a hole), so b is reached exactly.
+ * A slot of a that b fills, closed across its width: a notch of a's shell that b's material covers, or an arm of
+ * a's courtyard (a matched hole) that b's courtyard does not have, much longer than wide. The paper's construction
+ * shortens it along its length (its walls are heterogeneous and shrink), so its end travels the slot's whole length
+ * while Hausdorff(a, b) sees only half its width. Here b's ring is given a zero-width spike, out and back, from a
+ * point P of b's ring at the slot's mouth to the middle T of its end wall, and the spike's corners are matched to
+ * the slot's (P to where its walls meet the mouth, T to the end wall's first corner): the long walls stay
+ * homogeneous sides, keep their directions and move towards each other while the end wall shrinks, so the slot
+ * closes across its width. Near b (g &lt; {@link TafbmPlan#GATE}) the spike is cut away ({@link RingPlan#atCut}: a
+ * cut without a hole), so b is reached exactly.
  *
- * <p>A slot is a part of the symmetric difference of the two rings' polygons bounded by one contiguous run of a's
- * vertices off b's ring and a mouth inside one side of b, with length |PT| &gt; {@value #ASPECT} × its mean width
- * (area / length) and a mouth narrower than {@value #ASPECT} mean widths (so a sliver along a whole side of b is
- * no slot), whose spike PT runs inside it. Stateless.
+ * <p>Only slots of material that b has and a has not are closed so: a's protrusions that b cuts off would become
+ * zero-width needles sticking out of b near g = 0. A slot is found in a part of that difference, either (shells and
+ * holes) as a part bounded by one run of a's vertices off b's ring and a mouth on one side of b, the end wall the
+ * side deepest from the mouth's middle P, or (holes, whose arms run on into the rest of the courtyard's difference)
+ * from its end wall: a side between two walls that run back from it in opposite directions (within {@link #WALLS},
+ * through jogs shorter than a quarter of the end wall) until b's ring crosses the centre line at P. Either way its
+ * length |PT| must exceed {@value #ASPECT} × its width (area / length, or twice the walls' largest distance from
+ * the centre line), its mouth must be narrower than its length / {@value #ASPECT} (so a sliver along a whole side of
+ * b is no slot), PT must run inside it, and P must lie inside a side of b. The caller keeps the spiked plan only
+ * when it is simple at the plan-time probes. Stateless.
  */
 final class SlotSpike {
     /** How much longer than wide a slot is, and at most how much wider its mouth is than its mean width. */
@@ -69,7 +75,7 @@ final class SlotSpike {
      * @param a a's ring, open, counter-clockwise, cleaned
      * @param b b's ring, the same
      */
-    static Spiked of(GeometryFactory f, Coordinate[] a, Coordinate[] b) {
+    static Spiked of(GeometryFactory f, Coordinate[] a, Coordinate[] b, boolean holes) {
         Polygon pa = f.createPolygon(closed(a));
         Polygon pb = f.createPolygon(closed(b));
         LinearRing ringB = pb.getExteriorRing();
@@ -79,15 +85,23 @@ final class SlotSpike {
         for (int i = 0; i < a.length; i++) {
             offB[i] = toB.distance(f.createPoint(a[i])) > tol;
         }
+        if (!anyPocket(pb, a, offB, holes)) {
+            return null; // no two neighbouring vertices of a inside the slot's side of b: no slot (and no overlay)
+        }
         List<Slot> slots = new ArrayList<>();
-        for (Geometry d : new Geometry[] {OverlayNGRobust.overlay(pb, pa, OverlayNG.DIFFERENCE),
-            OverlayNGRobust.overlay(pa, pb, OverlayNG.DIFFERENCE)}) {
+        // the slot is material in b and not in a: a notch of a's shell, an arm of a's hole
+        Geometry d = holes ? OverlayNGRobust.overlay(pa, pb, OverlayNG.DIFFERENCE)
+                : OverlayNGRobust.overlay(pb, pa, OverlayNG.DIFFERENCE);
+        {
             for (int k = 0; k < d.getNumGeometries(); k++) {
                 Geometry c = d.getGeometryN(k);
                 double diagonal = c.getEnvelopeInternal().getDiameter();
                 // a slot's length is at most the diagonal and its area below length² / ASPECT: a cheap first test
                 if (c instanceof Polygon part && part.getArea() > 0 && diagonal * diagonal > ASPECT * part.getArea()) {
                     Slot s = slot(f, part, a, b, ringB, offB, tol);
+                    if (s == null && holes) {
+                        s = byEndWall(f, part, a, b, offB, tol);
+                    }
                     if (s != null) {
                         slots.add(s);
                     }
@@ -95,6 +109,26 @@ final class SlotSpike {
             }
         }
         return slots.isEmpty() ? null : spiked(a, b, slots);
+    }
+
+    /**
+     * Whether two neighbouring vertices of a lie off b's ring where a slot's end wall would be: inside b (a's
+     * shell), outside b (a's hole).
+     */
+    private static boolean anyPocket(Polygon pb, Coordinate[] a, boolean[] offB, boolean holes) {
+        org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator in =
+                new org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator(pb);
+        boolean previous = false;
+        boolean first = false;
+        for (int i = 0; i < a.length; i++) {
+            boolean pocket = offB[i] && (in.locate(a[i]) == org.locationtech.jts.geom.Location.INTERIOR) != holes;
+            if (pocket && previous) {
+                return true;
+            }
+            first = i == 0 ? pocket : first;
+            previous = pocket;
+        }
+        return previous && first;
     }
 
     /** The slot this part of the symmetric difference is, or null. */
@@ -146,6 +180,152 @@ final class SlotSpike {
             return null;
         }
         return new Slot(side, p, t, m1, end, m2);
+    }
+
+    /**
+     * The longest slot inside this part found from its end wall, or null: a side k of a between two walls that run
+     * back from it in opposite directions (within {@link #WALLS}), whose centre line meets b's ring at P before the
+     * walls end; the walls are a's vertices from k back and from k + 1 on until they pass P's line across the slot
+     * (the part that b cuts off is the slot, though the rest of the part may run on along a's other sides).
+     */
+    private static Slot byEndWall(GeometryFactory f, Polygon part, Coordinate[] a, Coordinate[] b, boolean[] offB,
+            double tol) {
+        int n = a.length;
+        Slot best = null;
+        double bestLength = 0;
+        org.locationtech.jts.geom.Envelope near = new org.locationtech.jts.geom.Envelope(part.getEnvelopeInternal());
+        near.expandBy(tol);
+        Geometry covering = null;
+        for (int k = 0; k < n; k++) {
+            int k1 = (k + 1) % n;
+            if (!offB[k] || !offB[k1] || !near.contains(a[k]) || !near.contains(a[k1])
+                    || part.distance(f.createPoint(mid(a[k], a[k1]))) > tol) {
+                continue;
+            }
+            Coordinate prev = a[(k - 1 + n) % n];
+            Coordinate next = a[(k + 2) % n];
+            double[] in = unit(prev, a[k]);
+            double[] out = unit(a[k1], next);
+            if (in[0] * -out[0] + in[1] * -out[1] < Math.cos(Math.toRadians(WALLS))) {
+                continue; // the walls beside the end wall are not opposite
+            }
+            double[] u = unit(new Coordinate(0, 0), new Coordinate(out[0] - in[0], out[1] - in[1]));
+            Coordinate t = mid(a[k], a[k1]);
+            double[] hit = {Double.POSITIVE_INFINITY, -1};
+            ray(b, t, u, hit);
+            if (hit[1] < 0 || hit[0] <= bestLength) {
+                continue;
+            }
+            int side = (int) hit[1];
+            Coordinate p = new Coordinate(t.x + hit[0] * u[0], t.y + hit[0] * u[1]);
+            double jog = a[k].distance(a[k1]) / 4;
+            int left = wallEnd(a, k, -1, t, u, hit[0], jog);
+            int right = wallEnd(a, k1, 1, t, u, hit[0], jog);
+            double width = 2 * Math.max(halfWidth(a, left, k, t, u, hit[0]), halfWidth(a, k1, right, t, u, hit[0]));
+            if (left < 0 || right < 0 || left == right || !(hit[0] > ASPECT * width)
+                    || p.distance(b[side]) <= tol || p.distance(b[(side + 1) % b.length]) <= tol) {
+                continue;
+            }
+            covering = covering != null ? covering : part.buffer(tol);
+            if (!covering.covers(f.createLineString(new Coordinate[] {p, t}))) {
+                continue;
+            }
+            best = new Slot(side, p, t, left, k, right);
+            bestLength = hit[0];
+        }
+        return best;
+    }
+
+    /** How far the walls of a slot may turn from opposite (degrees): δ's default. */
+    static final double WALLS = TafbmOptions.DEFAULT_ANGLE_TOLERANCE;
+
+    /**
+     * From vertex {@code from} along a (step −1 back, +1 on), where the wall ends: the first vertex whose place along
+     * the centre line (from t along u) reaches the mouth, or the corner where the wall turns away (a side neither
+     * along the centre line within {@link #WALLS} nor a jog shorter than {@code jog}); −1 when it turns back first.
+     */
+    private static int wallEnd(Coordinate[] a, int from, int step, Coordinate t, double[] u, double mouth,
+            double jog) {
+        int n = a.length;
+        int i = from;
+        double cos = Math.cos(Math.toRadians(WALLS));
+        for (int s = 0; s < n / 2; s++) {
+            int j = ((i + step) % n + n) % n;
+            double along = (a[j].x - t.x) * u[0] + (a[j].y - t.y) * u[1];
+            double[] d = unit(a[i], a[j]);
+            boolean wall = d[0] * u[0] + d[1] * u[1] >= cos;
+            if (!wall && a[i].distance(a[j]) >= jog) {
+                return s == 0 ? -1 : i; // the wall turns away at i
+            }
+            if (along >= mouth) {
+                return j;
+            }
+            if (along < -1e-9 * mouth) {
+                return -1;
+            }
+            i = j;
+        }
+        return -1;
+    }
+
+    /**
+     * The largest distance from the centre line (from t along u) of a's wall between from and to (cyclic), up to
+     * where it crosses the mouth's line across the slot (at {@code mouth} along u).
+     */
+    private static double halfWidth(Coordinate[] a, int from, int to, Coordinate t, double[] u, double mouth) {
+        if (from < 0 || to < 0) {
+            return Double.POSITIVE_INFINITY;
+        }
+        int n = a.length;
+        double most = 0;
+        for (int i = from; i != to; i = (i + 1) % n) {
+            Coordinate s = a[i];
+            Coordinate e = a[(i + 1) % n];
+            double as = (s.x - t.x) * u[0] + (s.y - t.y) * u[1];
+            double ae = (e.x - t.x) * u[0] + (e.y - t.y) * u[1];
+            double ps = (s.x - t.x) * u[1] - (s.y - t.y) * u[0];
+            double pe = (e.x - t.x) * u[1] - (e.y - t.y) * u[0];
+            // the side's part short of the mouth: clip at the mouth's line
+            if (as > mouth && ae < mouth) {
+                ps = ps + (pe - ps) * (as - mouth) / (as - ae);
+            } else if (ae > mouth && as < mouth) {
+                pe = ps + (pe - ps) * (mouth - as) / (ae - as);
+            }
+            most = Math.max(most, Math.max(as <= mouth || ae < mouth ? Math.abs(ps) : 0,
+                    ae <= mouth || as < mouth ? Math.abs(pe) : 0));
+        }
+        return most;
+    }
+
+    /** Lowers hit {distance, side} to the nearest side of the ring the ray q + s·u (s &gt; 0) crosses. */
+    private static void ray(Coordinate[] ring, Coordinate q, double[] u, double[] hit) {
+        for (int i = 0; i < ring.length; i++) {
+            Coordinate s = ring[i];
+            Coordinate e = ring[(i + 1) % ring.length];
+            double ex = e.x - s.x;
+            double ey = e.y - s.y;
+            double den = u[0] * ey - u[1] * ex;
+            if (den == 0) {
+                continue;
+            }
+            double wx = s.x - q.x;
+            double wy = s.y - q.y;
+            double d = (wx * ey - wy * ex) / den;
+            double along = (wx * u[1] - wy * u[0]) / den;
+            if (d > 0 && along >= 0 && along <= 1 && d < hit[0]) {
+                hit[0] = d;
+                hit[1] = i;
+            }
+        }
+    }
+
+    private static Coordinate mid(Coordinate s, Coordinate e) {
+        return new Coordinate((s.x + e.x) / 2, (s.y + e.y) / 2);
+    }
+
+    private static double[] unit(Coordinate s, Coordinate e) {
+        double l = Math.hypot(e.x - s.x, e.y - s.y);
+        return new double[] {(e.x - s.x) / l, (e.y - s.y) / l};
     }
 
     /** The start of the one cyclic run of marked vertices, or −1 when they are not one run. */

@@ -48,6 +48,10 @@ import org.tafbm.matching.SideMatching;
  *       it as one ring: the notch keeps its sides while its gate narrows, and for g &lt; {@link TafbmPlan#GATE} the
  *       slit's walls are dropped and it is a hole; a hole of a that is a notch in b opens the same way from
  *       g = 1 − GATE. The other holes grow or shrink about a point inside them and the other end's footprint.</li>
+ *   <li><b>Slots</b>: a notch of a's shell that b fills, or an arm of a matched courtyard that b's does not have,
+ *       much longer than wide, closes across its width: b's ring gets a zero-width spike down the slot's middle,
+ *       matched to its walls, which keep their directions and move together; it is cut away for g &lt; GATE
+ *       ({@code SlotSpike}; kept only when the plan-time probes are simple, not with a courtyard slit).</li>
  * </ul>
  *
  * <h2>Choices the paper leaves open</h2>
@@ -71,11 +75,14 @@ import org.tafbm.matching.SideMatching;
  * to fit where it would cross the shell ({@code hole-shrunk}; none of 57,974 NLS results: 417551080's corridor
  * takes one bend; there were 163 on 4 pairs before slits, 24 with straight slits only). A courtyard reached
  * through another courtyard (a slit from hole to hole) is not joined. Where the gate has shut (g &lt; GATE), the
- * side that closes it is shorter than GATE times the mouth's width and its direction is not kept. A slot of a that
- * b fills (a notch, or an arm of a courtyard, much longer than wide) is shortened along its length as the paper's
- * sides shrink, so its end travels the slot's length while Hausdorff(a, b) sees only its half-width: steps between
- * neighbouring g reach 7.87 × 0.01 × Hausdorff(a, b) on the NLS pairs (416821371 at g = 0, a 45 m courtyard arm;
- * 416819820 at g = 0.99, a 57 m notch; then 5.86, 5.29, 4.99, all such slots).
+ * side that closes it is shorter than GATE times the mouth's width and its direction is not kept. A slot whose
+ * spike does not fit (a courtyard arm whose walls jog or bend so that no straight spike runs down its middle, or a
+ * notch whose spiked plan folds at a probe) is shortened along its length as the paper's sides shrink, so its end
+ * travels the slot's length while Hausdorff(a, b) sees only its half-width: steps between neighbouring g reach
+ * 7.87 × 0.01 × Hausdorff(a, b) on the NLS pairs (416821371 at g = 0, a 64 m courtyard arm with jogging walls;
+ * 416819820 at g = 0.99, a 57 m notch whose spiked plan folds at a small tooth by its mouth), then 4.99, 4.09, 3.71
+ * and 3.54 (416821422, 416820296, 416821229, 417551092); 6 of the 574 pairs step more than 3 (9 without spikes).
+ * Finding the slots costs an overlay per ring pair at plan time (where a has two vertices in a pocket of b).
  */
 public final class TafbmMorpher implements MorphStrategy {
     private final TafbmOptions options;
@@ -152,7 +159,7 @@ public final class TafbmMorpher implements MorphStrategy {
         HoleMatching holes = HoleMatching.of(a, b);
         Gates gates = Gates.of(f, a, b, shellA, shellB, holes);
         // a's slots that b fills close across their width (SlotSpike); courtyard gates take precedence
-        SlotSpike.Spiked spikes = gates.forced() == null ? SlotSpike.of(f, shellA, shellB) : null;
+        SlotSpike.Spiked spikes = gates.forced() == null ? SlotSpike.of(f, shellA, shellB, false) : null;
         ValidityRepair.ShellMatch spiked = spikes == null ? null : spikedShell(shellA, spikes, radius, anchor,
                 centre, frames[0], f);
         ValidityRepair.ShellMatch shell = spiked != null ? spiked : ValidityRepair.matchShell(
@@ -208,7 +215,7 @@ public final class TafbmMorpher implements MorphStrategy {
             Coordinate[] cb = cleaned(holeB, "generalized", "hole " + ij[0]);
             RingPlan plan = ringPlan(ca, cb, null, radius, options.angleTolerance(), null, centre, shift);
             // an arm of a's courtyard that b's does not have closes across its width, as a slot of the shell does
-            SlotSpike.Spiked spikes = SlotSpike.of(f, ca, cb);
+            SlotSpike.Spiked spikes = SlotSpike.of(f, ca, cb, true);
             RingPlan spiked = spikes == null ? null : ringPlan(ca, spikes.ring(), spikes.forced(), radius,
                     options.angleTolerance(), null, centre, shift);
             boolean useSpikes = spiked != null && ValidityRepair.probesValid(spiked, f);

@@ -22,7 +22,9 @@ import org.tafbm.construction.Validity;
  *       hole and the other end's footprint (so a's courtyard vanishes into b's material and b's appears out of
  *       a's), so they appear or vanish continuously. A courtyard open in one end and closed in the other is part of
  *       the shell's ring, joined by a slit ({@link TafbmMorpher}); near the end where it is closed (g &lt; GATE, or
- *       g &gt; 1 − GATE) the ring is cut at the slit into the shell and that hole ({@link RingPlan#atCut}).</li>
+ *       g &gt; 1 − GATE) the ring is cut at the slit into the shell and that hole ({@link RingPlan#atCut}). A slot of
+ *       a that b fills closes through a zero-width spike of b's shell or matched hole, cut away the same way for
+ *       g &lt; GATE (a cut without a hole).</li>
  *   <li>Every result is checked. Where the construction is not valid, a fallback gives a valid polygon and says
  *       so ({@link MorphResult#reason()}, {@link FallbackReason}), all by the package's one repair:
  *       {@code hole-shrunk} (a hole that would cross the shell or another hole is shrunk, about a point inside

@@ -56,6 +56,22 @@ class SlotClosureTest {
         assertThat(worstStepRatio(p.detailed(), p.generalized())).isLessThan(1.5);
     }
 
+    /**
+     * NLS 416819422: a's upper courtyard has an arm 10.7 m wide running 29 m south-east that b's courtyard does not
+     * have (its mouth 32 m from the arm's end, on b's courtyard). Closed across its width by a spike of b's
+     * matched hole: 1.39 (5.30 when shortened along its length, at g = 0.2).
+     */
+    @Test
+    void anArmOfACourtyardThatBFillsClosesAcrossItsWidth() {
+        NlsPairs.Pair p = NlsPairs.byId("416819422");
+        assertThat(worstStepRatio(p.detailed(), p.generalized())).isLessThan(2);
+        TafbmPlan plan = MORPHER.plan(p.detailed(), p.generalized());
+        assertThat(plan.matchedHoles()).isEqualTo(2);
+        for (int k = 1; k < 100; k++) {
+            assertThat(plan.at(k / 100.0).getNumInteriorRing()).as("g=" + k / 100.0).isEqualTo(2);
+        }
+    }
+
     /** NLS -2056195325: a 6 m slot in the west wall of a small building (3.49 before, 1.00 now). */
     @Test
     void aSmallRealSlotClosesAcrossItsWidth() {

@@ -146,9 +146,10 @@ class TafbmRealDataTest {
      * No jumps: between neighbouring g the shapes move by a small multiple of 0.01 × Hausdorff(a, b), measured as
      * the Hausdorff distance between the polygons as regions (a courtyard born as a point is not a jump), with no
      * special case for courtyards on one side only (every courtyard open in a and closed in b now closes its gate
-     * through a slit). The worst steps are on slots that b fills (a notch, or an arm of a courtyard, much longer
-     * than wide): TAFBM shortens them along their length, so their end moves the slot's length while
-     * Hausdorff(a, b) only sees its half-width (see TafbmMorpher's known limits).
+     * through a slit). Slots that b fills (a notch, or an arm of a courtyard, much longer than wide) close across
+     * their width where a spike fits (SlotSpike); the worst steps are on those where none does: shortened along
+     * their length, their end moves the slot's length while Hausdorff(a, b) only sees its half-width (see
+     * TafbmMorpher's known limits).
      */
     @Test
     void morphIsContinuous() {
@@ -230,7 +231,10 @@ class TafbmRealDataTest {
 
     /**
      * The largest jump measured on the NLS set, as a multiple of 0.01 × Hausdorff(a, b): 7.87 on 416821371 at g = 0
-     * (a courtyard arm 45 m long that b fills, shortened along its length); issue 12 asks for 3.
+     * (a courtyard arm 64 m long with jogging walls that b fills: no straight spike fits it, so it is shortened along
+     * its length), then 7.82 on 416819820 at g = 0.99 (a notch whose spiked plan folds, see TafbmMorpher's known
+     * limits); issue 12 asks for 3. Slots closed across their width (SlotSpike): 416819422 5.30 to 1.39, 416821340
+     * 5.86 to 1.15, -2056195325 3.49 to 1.00.
      */
     static final double MAX_JUMP_RATIO = 7.9;
 
