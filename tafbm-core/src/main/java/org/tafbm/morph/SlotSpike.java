@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Comparator;
 import java.util.List;
+import org.locationtech.jts.algorithm.distance.DiscreteHausdorffDistance;
 import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.GeometryFactory;
@@ -28,15 +29,17 @@ import org.tafbm.construction.RingPlan;
  * cut without a hole), so b is reached exactly.
  *
  * <p>Only slots of material that b has and a has not are closed so: a's protrusions that b cuts off would become
- * zero-width needles sticking out of b near g = 0. A slot is found in a part of that difference, either (shells and
- * holes) as a part bounded by one run of a's vertices off b's ring and a mouth on one side of b, the end wall the
- * side deepest from the mouth's middle P, or (holes, whose arms run on into the rest of the courtyard's difference)
- * from its end wall: a side between two walls that run back from it in opposite directions (within {@link #WALLS},
- * through jogs shorter than a quarter of the end wall) until b's ring crosses the centre line at P. Either way its
+ * zero-width needles sticking out of b near g = 0. A slot is found in a part of that difference, either as a part
+ * bounded by one run of a's vertices off b's ring and a mouth on one side of b, the end wall the side deepest from
+ * the mouth's middle P, or (holes: a courtyard's arm runs on into the rest of its part) from its end wall: a
+ * side between two walls that run back from it in opposite directions (within {@link #WALLS}, through jogs shorter
+ * than a quarter of the end wall) until b's ring crosses the centre line at P, the centre line turned by up to
+ * {@link #WALLS} to keep farthest from a's walls (through the narrowest place of walls that jog). Either way its
  * length |PT| must exceed {@value #ASPECT} × its width (area / length, or twice the walls' largest distance from
  * the centre line), its mouth must be narrower than its length / {@value #ASPECT} (so a sliver along a whole side of
  * b is no slot), PT must run inside it, and P must lie inside a side of b. The caller keeps the spiked plan only
- * when it is simple at the plan-time probes. Stateless.
+ * when it is simple at the plan-time probes and {@link #steadier} than the plain one; rings of more than
+ * {@value #MAX_VERTICES} vertices are not searched. Stateless.
  */
 final class SlotSpike {
     /** How much longer than wide a slot is, and at most how much wider its mouth is than its mean width. */
@@ -65,6 +68,36 @@ final class SlotSpike {
         }
     }
 
+    /** Rings with more vertices than this are not searched for slots (the check below is quadratic in them). */
+    static final int MAX_VERTICES = 256;
+
+    /**
+     * Whether the spiked plan moves less between neighbouring g than the plain one: the largest Hausdorff distance
+     * between the rings at g = k/100 and (k+1)/100 (0 &lt; g &lt; 1, as lines), which a slot shortened along its
+     * length makes its length / 100, and closed across its width its half-width / 100. A spike that makes some other
+     * part of the ring jump is not kept.
+     */
+    static boolean steadier(RingPlan spiked, RingPlan plain, GeometryFactory f) {
+        return largestStep(spiked, f) < largestStep(plain, f);
+    }
+
+    private static double largestStep(RingPlan plan, GeometryFactory f) {
+        double most = 0;
+        Geometry previous = null;
+        for (int k = 1; k < 100; k++) {
+            Coordinate[] c = plan.at(k / 100.0);
+            if (c == null) {
+                return Double.POSITIVE_INFINITY;
+            }
+            Geometry ring = f.createLineString(c);
+            if (previous != null) {
+                most = Math.max(most, DiscreteHausdorffDistance.distance(previous, ring));
+            }
+            previous = ring;
+        }
+        return most;
+    }
+
     /** One slot: where its spike leaves b's side {@code side} (P), its tip T, and a's vertices it is matched to. */
     private record Slot(int side, Coordinate p, Coordinate t, int mouthStart, int endWall, int mouthEnd) {
     }
@@ -76,6 +109,9 @@ final class SlotSpike {
      * @param b b's ring, the same
      */
     static Spiked of(GeometryFactory f, Coordinate[] a, Coordinate[] b, boolean holes) {
+        if (a.length > MAX_VERTICES || b.length > MAX_VERTICES) {
+            return null;
+        }
         Polygon pa = f.createPolygon(closed(a));
         Polygon pb = f.createPolygon(closed(b));
         LinearRing ringB = pb.getExteriorRing();
@@ -196,6 +232,7 @@ final class SlotSpike {
         org.locationtech.jts.geom.Envelope near = new org.locationtech.jts.geom.Envelope(part.getEnvelopeInternal());
         near.expandBy(tol);
         Geometry covering = null;
+        IndexedFacetDistance toA = null;
         for (int k = 0; k < n; k++) {
             int k1 = (k + 1) % n;
             if (!offB[k] || !offB[k1] || !near.contains(a[k]) || !near.contains(a[k1])
@@ -210,30 +247,74 @@ final class SlotSpike {
                 continue; // the walls beside the end wall are not opposite
             }
             double[] u = unit(new Coordinate(0, 0), new Coordinate(out[0] - in[0], out[1] - in[1]));
-            Coordinate t = mid(a[k], a[k1]);
-            double[] hit = {Double.POSITIVE_INFINITY, -1};
-            ray(b, t, u, hit);
-            if (hit[1] < 0 || hit[0] <= bestLength) {
-                continue;
-            }
-            int side = (int) hit[1];
-            Coordinate p = new Coordinate(t.x + hit[0] * u[0], t.y + hit[0] * u[1]);
-            double jog = a[k].distance(a[k1]) / 4;
-            int left = wallEnd(a, k, -1, t, u, hit[0], jog);
-            int right = wallEnd(a, k1, 1, t, u, hit[0], jog);
-            double width = 2 * Math.max(halfWidth(a, left, k, t, u, hit[0]), halfWidth(a, k1, right, t, u, hit[0]));
-            if (left < 0 || right < 0 || left == right || !(hit[0] > ASPECT * width)
-                    || p.distance(b[side]) <= tol || p.distance(b[(side + 1) % b.length]) <= tol) {
-                continue;
-            }
             covering = covering != null ? covering : part.buffer(tol);
-            if (!covering.covers(f.createLineString(new Coordinate[] {p, t}))) {
-                continue;
+            toA = toA != null ? toA : new IndexedFacetDistance(f.createLinearRing(closed(a)));
+            Slot c = widest(f, a, b, k, u, tol, covering, toA);
+            if (c != null && c.p().distance(c.t()) > bestLength) {
+                best = c;
+                bestLength = c.p().distance(c.t());
             }
-            best = new Slot(side, p, t, left, k, right);
-            bestLength = hit[0];
         }
         return best;
+    }
+
+    /**
+     * The slot with end wall k whose centre line runs along u inside the part; else, of those whose line turns from
+     * u by at most {@link #WALLS} (in steps of a degree) and runs inside it, the one whose line keeps farthest from
+     * a's ring (down the middle of a slot whose walls jog, through its narrowest place); or null.
+     */
+    private static Slot widest(GeometryFactory f, Coordinate[] a, Coordinate[] b, int k, double[] u, double tol,
+            Geometry covering, IndexedFacetDistance toA) {
+        Slot straight = along(a, b, k, u, tol);
+        if (straight != null && covering.covers(f.createLineString(new Coordinate[] {straight.p(), straight.t()}))) {
+            return straight; // along the walls' own direction: they keep it (and their right angles)
+        }
+        Slot best = null;
+        double clearance = -1;
+        for (int deg = (int) -WALLS; deg <= WALLS; deg++) {
+            double r = Math.toRadians(deg);
+            double[] v = {u[0] * Math.cos(r) - u[1] * Math.sin(r), u[0] * Math.sin(r) + u[1] * Math.cos(r)};
+            Slot c = along(a, b, k, v, tol);
+            if (c == null || !covering.covers(f.createLineString(new Coordinate[] {c.p(), c.t()}))) {
+                continue;
+            }
+            double least = Double.POSITIVE_INFINITY;
+            for (int i = 1; i < 10; i++) {
+                double w = i / 10.0;
+                Coordinate q = new Coordinate(c.t().x + w * (c.p().x - c.t().x), c.t().y + w * (c.p().y - c.t().y));
+                least = Math.min(least, toA.distance(f.createPoint(q)));
+            }
+            if (least > clearance) {
+                clearance = least;
+                best = c;
+            }
+        }
+        return best;
+    }
+
+    /**
+     * The slot with end wall k of a and centre line from its middle along u, or null: the ray meets b's ring inside a
+     * side, the walls reach it and it is longer than {@value #ASPECT} widths (not yet checked to run inside the part).
+     */
+    private static Slot along(Coordinate[] a, Coordinate[] b, int k, double[] u, double tol) {
+        int k1 = (k + 1) % a.length;
+        Coordinate t = mid(a[k], a[k1]);
+        double[] hit = {Double.POSITIVE_INFINITY, -1};
+        ray(b, t, u, hit);
+        if (hit[1] < 0) {
+            return null;
+        }
+        int side = (int) hit[1];
+        Coordinate p = new Coordinate(t.x + hit[0] * u[0], t.y + hit[0] * u[1]);
+        double jog = a[k].distance(a[k1]) / 4;
+        int left = wallEnd(a, k, -1, t, u, hit[0], jog);
+        int right = wallEnd(a, k1, 1, t, u, hit[0], jog);
+        double width = 2 * Math.max(halfWidth(a, left, k, t, u, hit[0]), halfWidth(a, k1, right, t, u, hit[0]));
+        if (left < 0 || right < 0 || left == right || !(hit[0] > ASPECT * width)
+                || p.distance(b[side]) <= tol || p.distance(b[(side + 1) % b.length]) <= tol) {
+            return null;
+        }
+        return new Slot(side, p, t, left, k, right);
     }
 
     /** How far the walls of a slot may turn from opposite (degrees): δ's default. */

@@ -76,13 +76,14 @@ import org.tafbm.matching.SideMatching;
  * takes one bend; there were 163 on 4 pairs before slits, 24 with straight slits only). A courtyard reached
  * through another courtyard (a slit from hole to hole) is not joined. Where the gate has shut (g &lt; GATE), the
  * side that closes it is shorter than GATE times the mouth's width and its direction is not kept. A slot whose
- * spike does not fit (a courtyard arm whose walls jog or bend so that no straight spike runs down its middle, or a
- * notch whose spiked plan folds at a probe) is shortened along its length as the paper's sides shrink, so its end
- * travels the slot's length while Hausdorff(a, b) sees only its half-width: steps between neighbouring g reach
- * 7.87 × 0.01 × Hausdorff(a, b) on the NLS pairs (416821371 at g = 0, a 64 m courtyard arm with jogging walls;
- * 416819820 at g = 0.99, a 57 m notch whose spiked plan folds at a small tooth by its mouth), then 4.99, 4.09, 3.71
- * and 3.54 (416821422, 416820296, 416821229, 417551092); 6 of the 574 pairs step more than 3 (9 without spikes).
- * Finding the slots costs an overlay per ring pair at plan time (where a has two vertices in a pocket of b).
+ * spike does not fit or is not kept (the spiked plan folds at a probe, or moves more between neighbouring g than the
+ * plain one; rings over 256 vertices are not searched) is shortened along its length as the paper's sides shrink,
+ * so its end travels the slot's length while Hausdorff(a, b) sees only its half-width: steps between neighbouring g
+ * reach 7.82 × 0.01 × Hausdorff(a, b) on the NLS pairs (416819820 at g = 0.99, a 68 m notch whose spiked plan folds
+ * at a small tooth by its mouth), then 4.99 (416821422, no slot found), 4.09 (416820296, three notches whose spiked
+ * plan is not kept), 3.71 (416821229, no slot found) and 3.54 (417551092); 5 of the 574 pairs step more than 3, 9
+ * without spikes (416821371's 64 m courtyard arm went from 7.87 to 1.77). Finding the slots costs an overlay per
+ * ring pair at plan time (where a has two vertices in a pocket of b), and a spiked ring 2 × 99 evaluations.
  */
 public final class TafbmMorpher implements MorphStrategy {
     private final TafbmOptions options;
@@ -160,8 +161,8 @@ public final class TafbmMorpher implements MorphStrategy {
         Gates gates = Gates.of(f, a, b, shellA, shellB, holes);
         // a's slots that b fills close across their width (SlotSpike); courtyard gates take precedence
         SlotSpike.Spiked spikes = gates.forced() == null ? SlotSpike.of(f, shellA, shellB, false) : null;
-        ValidityRepair.ShellMatch spiked = spikes == null ? null : spikedShell(shellA, spikes, radius, anchor,
-                centre, frames[0], f);
+        ValidityRepair.ShellMatch spiked = spikes == null ? null : spikedShell(shellA, shellB, spikes, radius,
+                anchor, centre, frames[0], f);
         ValidityRepair.ShellMatch shell = spiked != null ? spiked : ValidityRepair.matchShell(
                 (r, delta, shift, forced) -> ringPlan(gates.ringA(), gates.ringB(), forced ? gates.forced() : null, r,
                         delta, anchor, centre, shift), radius, options.angleTolerance(), frames, gates.forced() != null,
@@ -173,12 +174,17 @@ public final class TafbmMorpher implements MorphStrategy {
                 gates.opening(shell.plan()), shell.radius(), shell.angleTolerance());
     }
 
-    /** The shell's plan with its slots' spikes, matched with r and δ as given; null when a probe is not simple. */
-    private ValidityRepair.ShellMatch spikedShell(Coordinate[] shellA, SlotSpike.Spiked spikes, double radius,
-            Coordinate anchor, Coordinate centre, Coordinate shift, GeometryFactory f) {
+    /**
+     * The shell's plan with its slots' spikes, matched with r and δ as given; null when a probe is not simple or it
+     * is not steadier than the plain plan ({@link SlotSpike#steadier}).
+     */
+    private ValidityRepair.ShellMatch spikedShell(Coordinate[] shellA, Coordinate[] shellB, SlotSpike.Spiked spikes,
+            double radius, Coordinate anchor, Coordinate centre, Coordinate shift, GeometryFactory f) {
         RingPlan plan = ringPlan(shellA, spikes.ring(), spikes.forced(), radius, options.angleTolerance(), anchor,
                 centre, shift);
-        return ValidityRepair.probesValid(plan, f) ? new ValidityRepair.ShellMatch(plan, radius,
+        RingPlan plain = ringPlan(shellA, shellB, null, radius, options.angleTolerance(), anchor, centre, shift);
+        return ValidityRepair.probesValid(plan, f) && SlotSpike.steadier(plan, plain, f)
+                ? new ValidityRepair.ShellMatch(plan, radius,
                 options.angleTolerance(), shift) : null;
     }
 
@@ -218,7 +224,8 @@ public final class TafbmMorpher implements MorphStrategy {
             SlotSpike.Spiked spikes = SlotSpike.of(f, ca, cb, true);
             RingPlan spiked = spikes == null ? null : ringPlan(ca, spikes.ring(), spikes.forced(), radius,
                     options.angleTolerance(), null, centre, shift);
-            boolean useSpikes = spiked != null && ValidityRepair.probesValid(spiked, f);
+            boolean useSpikes = spiked != null && ValidityRepair.probesValid(spiked, f)
+                    && SlotSpike.steadier(spiked, plan, f);
             matched.add(new TafbmPlan.MatchedHole(useSpikes ? spiked : plan, cw(holeA), cw(holeB),
                     useSpikes ? spikes.cuts(spiked) : new int[0][]));
         }

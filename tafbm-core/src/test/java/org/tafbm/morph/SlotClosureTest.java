@@ -57,6 +57,16 @@ class SlotClosureTest {
     }
 
     /**
+     * NLS 416821371: a's long courtyard runs on 64 m south-west of b's as an arm 9 to 15 m wide whose walls jog; the
+     * spike runs through its narrowest place. 1.77 (7.87 shortened along its length, the set's worst before).
+     */
+    @Test
+    void aLongCourtyardArmWithJoggingWallsClosesAcrossItsWidth() {
+        NlsPairs.Pair p = NlsPairs.byId("416821371");
+        assertThat(worstStepRatio(p.detailed(), p.generalized())).isLessThan(2);
+    }
+
+    /**
      * NLS 416819422: a's upper courtyard has an arm 10.7 m wide running 29 m south-east that b's courtyard does not
      * have (its mouth 32 m from the arm's end, on b's courtyard). Closed across its width by a spike of b's
      * matched hole: 1.39 (5.30 when shortened along its length, at g = 0.2).

@@ -230,13 +230,12 @@ class TafbmRealDataTest {
     private static final double SPACING = 1.0;
 
     /**
-     * The largest jump measured on the NLS set, as a multiple of 0.01 × Hausdorff(a, b): 7.87 on 416821371 at g = 0
-     * (a courtyard arm 64 m long with jogging walls that b fills: no straight spike fits it, so it is shortened along
-     * its length), then 7.82 on 416819820 at g = 0.99 (a notch whose spiked plan folds, see TafbmMorpher's known
-     * limits); issue 12 asks for 3. Slots closed across their width (SlotSpike): 416819422 5.30 to 1.39, 416821340
-     * 5.86 to 1.15, -2056195325 3.49 to 1.00.
+     * The largest jump measured on the NLS set, as a multiple of 0.01 × Hausdorff(a, b): 7.82 on 416819820 at g = 0.99
+     * (a 68 m notch that b fills whose spiked plan folds at a tooth by its mouth, so it is shortened along its length;
+     * see TafbmMorpher's known limits), then 4.99 on 416821422; issue 12 asks for 3. Slots closed across their width
+     * (SlotSpike): 416821371 7.87 to 1.77, 416819422 5.30 to 1.39, 416821340 5.86 to 1.15, -2056195325 3.49 to 1.00.
      */
-    static final double MAX_JUMP_RATIO = 7.9;
+    static final double MAX_JUMP_RATIO = 7.82;
 
     /**
      * No fallbacks on the real set. The four courtyards open in a and closed in b are joined to the shell by a slit
