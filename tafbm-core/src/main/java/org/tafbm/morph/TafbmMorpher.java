@@ -48,6 +48,10 @@ import org.tafbm.matching.SideMatching;
  *       it as one ring: the notch keeps its sides while its gate narrows, and for g &lt; {@link TafbmPlan#GATE} the
  *       slit's walls are dropped and it is a hole; a hole of a that is a notch in b opens the same way from
  *       g = 1 − GATE. The other holes grow or shrink about a point inside them and the other end's footprint.</li>
+ *   <li><b>Slots</b>: a notch of a's shell that b fills, or an arm of a matched courtyard that b's does not have,
+ *       much longer than wide, closes across its width: b's ring gets a zero-width spike down the slot's middle,
+ *       matched to its walls, which keep their directions and move together; it is cut away for g &lt; GATE
+ *       ({@code SlotSpike}; kept only when the plan-time probes are simple, not with a courtyard slit).</li>
  * </ul>
  *
  * <h2>Choices the paper leaves open</h2>
@@ -71,11 +75,15 @@ import org.tafbm.matching.SideMatching;
  * to fit where it would cross the shell ({@code hole-shrunk}; none of 57,974 NLS results: 417551080's corridor
  * takes one bend; there were 163 on 4 pairs before slits, 24 with straight slits only). A courtyard reached
  * through another courtyard (a slit from hole to hole) is not joined. Where the gate has shut (g &lt; GATE), the
- * side that closes it is shorter than GATE times the mouth's width and its direction is not kept. A slot of a that
- * b fills (a notch, or an arm of a courtyard, much longer than wide) is shortened along its length as the paper's
- * sides shrink, so its end travels the slot's length while Hausdorff(a, b) sees only its half-width: steps between
- * neighbouring g reach 7.87 × 0.01 × Hausdorff(a, b) on the NLS pairs (416821371 at g = 0, a 45 m courtyard arm;
- * 416819820 at g = 0.99, a 57 m notch; then 5.86, 5.29, 4.99, all such slots).
+ * side that closes it is shorter than GATE times the mouth's width and its direction is not kept. A slot whose
+ * spike does not fit or is not kept (the spiked plan folds at a probe, or moves more between neighbouring g than the
+ * plain one; rings over 256 vertices are not searched) is shortened along its length as the paper's sides shrink,
+ * so its end travels the slot's length while Hausdorff(a, b) sees only its half-width: steps between neighbouring g
+ * reach 7.82 × 0.01 × Hausdorff(a, b) on the NLS pairs (416819820 at g = 0.99, a 68 m notch whose spiked plan folds
+ * at a small tooth by its mouth), then 4.99 (416821422, no slot found), 4.09 (416820296, three notches whose spiked
+ * plan is not kept), 3.71 (416821229, no slot found) and 3.54 (417551092); 5 of the 574 pairs step more than 3, 9
+ * without spikes (416821371's 64 m courtyard arm went from 7.87 to 1.77). Finding the slots costs an overlay per
+ * ring pair at plan time (where a has two vertices in a pocket of b), and a spiked ring 2 × 99 evaluations.
  */
 public final class TafbmMorpher implements MorphStrategy {
     private final TafbmOptions options;
@@ -151,14 +159,33 @@ public final class TafbmMorpher implements MorphStrategy {
         Coordinate[] shellB = cleaned(b.getExteriorRing(), "generalized", "shell");
         HoleMatching holes = HoleMatching.of(a, b);
         Gates gates = Gates.of(f, a, b, shellA, shellB, holes);
-        ValidityRepair.ShellMatch shell = ValidityRepair.matchShell(
+        // a's slots that b fills close across their width (SlotSpike); courtyard gates take precedence
+        SlotSpike.Spiked spikes = gates.forced() == null ? SlotSpike.of(f, shellA, shellB, false) : null;
+        ValidityRepair.ShellMatch spiked = spikes == null ? null : spikedShell(shellA, shellB, spikes, radius,
+                anchor, centre, frames[0], f);
+        ValidityRepair.ShellMatch shell = spiked != null ? spiked : ValidityRepair.matchShell(
                 (r, delta, shift, forced) -> ringPlan(gates.ringA(), gates.ringB(), forced ? gates.forced() : null, r,
                         delta, anchor, centre, shift), radius, options.angleTolerance(), frames, gates.forced() != null,
                 f);
         List<TafbmPlan.MatchedHole> matched = matchHoles(holes, a, b, shell.shift());
         List<OneSidedHole> oneSided = holes.oneSided(a, b, TafbmMorpher::cw, gates.joinedA(), gates.joinedB());
-        return new TafbmPlan(a, b, shell.plan(), matched, oneSided, gates.closing(shell.plan()),
+        return new TafbmPlan(a, b, shell.plan(), matched, oneSided,
+                spiked != null ? spikes.cuts(shell.plan()) : gates.closing(shell.plan()),
                 gates.opening(shell.plan()), shell.radius(), shell.angleTolerance());
+    }
+
+    /**
+     * The shell's plan with its slots' spikes, matched with r and δ as given; null when a probe is not simple or it
+     * is not steadier than the plain plan ({@link SlotSpike#steadier}).
+     */
+    private ValidityRepair.ShellMatch spikedShell(Coordinate[] shellA, Coordinate[] shellB, SlotSpike.Spiked spikes,
+            double radius, Coordinate anchor, Coordinate centre, Coordinate shift, GeometryFactory f) {
+        RingPlan plan = ringPlan(shellA, spikes.ring(), spikes.forced(), radius, options.angleTolerance(), anchor,
+                centre, shift);
+        RingPlan plain = ringPlan(shellA, shellB, null, radius, options.angleTolerance(), anchor, centre, shift);
+        return ValidityRepair.probesValid(plan, f) && SlotSpike.steadier(plan, plain, f)
+                ? new ValidityRepair.ShellMatch(plan, radius,
+                options.angleTolerance(), shift) : null;
     }
 
     /** A ring's open, counter-clockwise vertices without repeats or collinear vertices; three at least. */
@@ -194,7 +221,14 @@ public final class TafbmMorpher implements MorphStrategy {
             Coordinate[] ca = cleaned(holeA, "detailed", "hole " + ij[0]);
             Coordinate[] cb = cleaned(holeB, "generalized", "hole " + ij[0]);
             RingPlan plan = ringPlan(ca, cb, null, radius, options.angleTolerance(), null, centre, shift);
-            matched.add(new TafbmPlan.MatchedHole(plan, Rings.closed(ca, false), Rings.closed(cb, false)));
+            // an arm of a's courtyard that b's does not have closes across its width, as a slot of the shell does
+            SlotSpike.Spiked spikes = SlotSpike.of(f, ca, cb, true);
+            RingPlan spiked = spikes == null ? null : ringPlan(ca, spikes.ring(), spikes.forced(), radius,
+                    options.angleTolerance(), null, centre, shift);
+            boolean useSpikes = spiked != null && ValidityRepair.probesValid(spiked, f)
+                    && SlotSpike.steadier(spiked, plan, f);
+            matched.add(new TafbmPlan.MatchedHole(useSpikes ? spiked : plan, Rings.closed(ca, false),
+                    Rings.closed(cb, false), useSpikes ? spikes.cuts(spiked) : new int[0][]));
         }
         return matched;
     }

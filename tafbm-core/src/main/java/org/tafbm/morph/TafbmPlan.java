@@ -22,7 +22,9 @@ import org.tafbm.construction.Validity;
  *       hole and the other end's footprint (so a's courtyard vanishes into b's material and b's appears out of
  *       a's), so they appear or vanish continuously. A courtyard open in one end and closed in the other is part of
  *       the shell's ring, joined by a slit ({@link TafbmMorpher}); near the end where it is closed (g &lt; GATE, or
- *       g &gt; 1 − GATE) the ring is cut at the slit into the shell and that hole ({@link RingPlan#atCut}).</li>
+ *       g &gt; 1 − GATE) the ring is cut at the slit into the shell and that hole ({@link RingPlan#atCut}). A slot of
+ *       a that b fills closes through a zero-width spike of b's shell or matched hole, cut away the same way for
+ *       g &lt; GATE (a cut without a hole).</li>
  *   <li>Every result is checked. Where the construction is not valid, a fallback gives a valid polygon and says
  *       so ({@link MorphResult#reason()}, {@link FallbackReason}), all by the package's one repair:
  *       {@code hole-shrunk} (a hole that would cross the shell or another hole is shrunk, about a point inside
@@ -69,7 +71,15 @@ public final class TafbmPlan extends PairPlan {
      * A hole matched between a and b: its TAFBM plan, and its two ends (closed, clockwise) as the stand-in where
      * the construction is not simple at some g (the nearer end, shrunk to fit by the hole repair).
      */
-    record MatchedHole(RingPlan plan, Coordinate[] ofA, Coordinate[] ofB) {
+    record MatchedHole(RingPlan plan, Coordinate[] ofA, Coordinate[] ofB, int[][] spikes) {
+        /** The hole's ring at g (closed, counter-clockwise as built): its slots' spikes cut away below GATE. */
+        Coordinate[] at(double g) {
+            if (spikes.length == 0 || g >= GATE) {
+                return plan.at(g);
+            }
+            Coordinate[][] cut = plan.atCut(g, spikes);
+            return cut == null ? null : cut[0];
+        }
     }
 
     /** The match radius r the shell's segmentation used (smaller than the option's when the shell was rematched). */
@@ -101,7 +111,11 @@ public final class TafbmPlan extends PairPlan {
      * so that a's notch morphs into them; they are holes of the result for g &lt; {@link #GATE}.
      */
     public int closingGates() {
-        return closing.length;
+        int gates = 0;
+        for (int[] c : closing) {
+            gates += c.length < 7 || c[6] != 0 ? 1 : 0; // a slot's spike (SlotSpike) is cut too, but is no gate
+        }
+        return gates;
     }
 
     /** Courtyards whose gate opens: holes of a that are notches in b; holes of the result for g &gt; 1 − GATE. */
@@ -183,7 +197,7 @@ public final class TafbmPlan extends PairPlan {
     private boolean matchedHolesAt(double g, Coordinate[][] rings) {
         boolean broken = false;
         for (int i = 0; i < matchedHoles.length; i++) {
-            Coordinate[] c = matchedHoles[i].plan().at(g);
+            Coordinate[] c = matchedHoles[i].at(g);
             if (c == null || !matchedHoles[i].plan().isSimple(c, factory)) {
                 broken = true;
                 rings[i] = copy(g >= 0.5 ? matchedHoles[i].ofA() : matchedHoles[i].ofB()); // results own their points

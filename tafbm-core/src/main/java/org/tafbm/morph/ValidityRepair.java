@@ -94,7 +94,7 @@ final class ValidityRepair {
      * {@link RingPlan#isSimple}, the exact decision of {@link Validity#isSimpleShell} that tests only the side
      * pairs whose plan-time boxes meet while every vertex is in its box.
      */
-    private static boolean probesValid(RingPlan plan, GeometryFactory factory) {
+    static boolean probesValid(RingPlan plan, GeometryFactory factory) {
         for (double g : PROBES) {
             Coordinate[] c = plan.at(g);
             if (c == null || !plan.isSimple(c, factory)) {

@@ -146,9 +146,10 @@ class TafbmRealDataTest {
      * No jumps: between neighbouring g the shapes move by a small multiple of 0.01 × Hausdorff(a, b), measured as
      * the Hausdorff distance between the polygons as regions (a courtyard born as a point is not a jump), with no
      * special case for courtyards on one side only (every courtyard open in a and closed in b now closes its gate
-     * through a slit). The worst steps are on slots that b fills (a notch, or an arm of a courtyard, much longer
-     * than wide): TAFBM shortens them along their length, so their end moves the slot's length while
-     * Hausdorff(a, b) only sees its half-width (see TafbmMorpher's known limits).
+     * through a slit). Slots that b fills (a notch, or an arm of a courtyard, much longer than wide) close across
+     * their width where a spike fits (SlotSpike); the worst steps are on those where none does: shortened along
+     * their length, their end moves the slot's length while Hausdorff(a, b) only sees its half-width (see
+     * TafbmMorpher's known limits).
      */
     @Test
     void morphIsContinuous() {
@@ -229,10 +230,12 @@ class TafbmRealDataTest {
     private static final double SPACING = 1.0;
 
     /**
-     * The largest jump measured on the NLS set, as a multiple of 0.01 × Hausdorff(a, b): 7.87 on 416821371 at g = 0
-     * (a courtyard arm 45 m long that b fills, shortened along its length); issue 12 asks for 3.
+     * The largest jump measured on the NLS set, as a multiple of 0.01 × Hausdorff(a, b): 7.82 on 416819820 at g = 0.99
+     * (a 68 m notch that b fills whose spiked plan folds at a tooth by its mouth, so it is shortened along its length;
+     * see TafbmMorpher's known limits), then 4.99 on 416821422; issue 12 asks for 3. Slots closed across their width
+     * (SlotSpike): 416821371 7.87 to 1.77, 416819422 5.30 to 1.39, 416821340 5.86 to 1.15, -2056195325 3.49 to 1.00.
      */
-    static final double MAX_JUMP_RATIO = 7.9;
+    static final double MAX_JUMP_RATIO = 7.82;
 
     /**
      * No fallbacks on the real set. The four courtyards open in a and closed in b are joined to the shell by a slit

@@ -1,0 +1,499 @@
+package org.tafbm.morph;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.Comparator;
+import java.util.List;
+import org.locationtech.jts.algorithm.distance.DiscreteHausdorffDistance;
+import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.Geometry;
+import org.locationtech.jts.geom.GeometryFactory;
+import org.locationtech.jts.geom.LineString;
+import org.locationtech.jts.geom.LinearRing;
+import org.locationtech.jts.geom.Polygon;
+import org.locationtech.jts.operation.distance.DistanceOp;
+import org.locationtech.jts.operation.distance.IndexedFacetDistance;
+import org.locationtech.jts.operation.overlayng.OverlayNG;
+import org.locationtech.jts.operation.overlayng.OverlayNGRobust;
+import org.tafbm.construction.RingPlan;
+
+/**
+ * A slot of a that b fills, closed across its width: a notch of a's shell that b's material covers, or an arm of
+ * a's courtyard (a matched hole) that b's courtyard does not have, much longer than wide. The paper's construction
+ * shortens it along its length (its walls are heterogeneous and shrink), so its end travels the slot's whole length
+ * while Hausdorff(a, b) sees only half its width. Here b's ring is given a zero-width spike, out and back, from a
+ * point P of b's ring at the slot's mouth to the middle T of its end wall, and the spike's corners are matched to
+ * the slot's (P to where its walls meet the mouth, T to the end wall's first corner): the long walls stay
+ * homogeneous sides, keep their directions and move towards each other while the end wall shrinks, so the slot
+ * closes across its width. Near b (g &lt; {@link TafbmPlan#GATE}) the spike is cut away ({@link RingPlan#atCut}: a
+ * cut without a hole), so b is reached exactly.
+ *
+ * <p>Only slots of material that b has and a has not are closed so: a's protrusions that b cuts off would become
+ * zero-width needles sticking out of b near g = 0. A slot is found in a part of that difference, either as a part
+ * bounded by one run of a's vertices off b's ring and a mouth on one side of b, the end wall the side deepest from
+ * the mouth's middle P, or (holes: a courtyard's arm runs on into the rest of its part) from its end wall: a
+ * side between two walls that run back from it in opposite directions (within {@link #WALLS}, through jogs shorter
+ * than a quarter of the end wall) until b's ring crosses the centre line at P, the centre line turned by up to
+ * {@link #WALLS} to keep farthest from a's walls (through the narrowest place of walls that jog). Either way its
+ * length |PT| must exceed {@value #ASPECT} × its width (area / length, or twice the walls' largest distance from
+ * the centre line), its mouth must be narrower than its length / {@value #ASPECT} (so a sliver along a whole side of
+ * b is no slot), PT must run inside it, and P must lie inside a side of b. The caller keeps the spiked plan only
+ * when it is simple at the plan-time probes and {@link #steadier} than the plain one; rings of more than
+ * {@value #MAX_VERTICES} vertices are not searched. Stateless.
+ */
+final class SlotSpike {
+    /** How much longer than wide a slot is, and at most how much wider its mouth is than its mean width. */
+    static final double ASPECT = 2;
+
+    private SlotSpike() {
+    }
+
+    /**
+     * b's ring with the spikes of a's slots, the split points they force, and per spike its ring indices {P, T, T,
+     * P'} (the two walls P→T and T→P').
+     *
+     * @param ring b's ring with the spikes (open, counter-clockwise)
+     * @param forced per vertex of ring, the vertex of a its split point is given at, else −1
+     */
+    record Spiked(Coordinate[] ring, int[] forced, int[][] walls) {
+        /** The cuts ({@link RingPlan#atCut}, without a hole) that drop the spikes from the plan's ring. */
+        int[][] cuts(RingPlan plan) {
+            int[][] cuts = new int[walls.length][];
+            for (int k = 0; k < walls.length; k++) {
+                int[] w = walls[k];
+                cuts[k] = new int[] {plan.vertexOfB(w[0]), plan.vertexOfB(w[1]), plan.vertexOfB(w[2]),
+                    plan.vertexOfB(w[3]), 1, 0, 0};
+            }
+            return cuts;
+        }
+    }
+
+    /** Rings with more vertices than this are not searched for slots (the check below is quadratic in them). */
+    static final int MAX_VERTICES = 256;
+
+    /**
+     * Whether the spiked plan moves less between neighbouring g than the plain one: the largest Hausdorff distance
+     * between the rings at g = k/100 and (k+1)/100 (0 &lt; g &lt; 1, as lines), which a slot shortened along its
+     * length makes its length / 100, and closed across its width its half-width / 100. A spike that makes some other
+     * part of the ring jump is not kept.
+     */
+    static boolean steadier(RingPlan spiked, RingPlan plain, GeometryFactory f) {
+        return largestStep(spiked, f) < largestStep(plain, f);
+    }
+
+    private static double largestStep(RingPlan plan, GeometryFactory f) {
+        double most = 0;
+        Geometry previous = null;
+        for (int k = 1; k < 100; k++) {
+            Coordinate[] c = plan.at(k / 100.0);
+            if (c == null) {
+                return Double.POSITIVE_INFINITY;
+            }
+            Geometry ring = f.createLineString(c);
+            if (previous != null) {
+                most = Math.max(most, DiscreteHausdorffDistance.distance(previous, ring));
+            }
+            previous = ring;
+        }
+        return most;
+    }
+
+    /** One slot: where its spike leaves b's side {@code side} (P), its tip T, and a's vertices it is matched to. */
+    private record Slot(int side, Coordinate p, Coordinate t, int mouthStart, int endWall, int mouthEnd) {
+    }
+
+    /**
+     * The spikes of a's slots in b's ring, or null when a has none.
+     *
+     * @param a a's ring, open, counter-clockwise, cleaned
+     * @param b b's ring, the same
+     */
+    static Spiked of(GeometryFactory f, Coordinate[] a, Coordinate[] b, boolean holes) {
+        if (a.length > MAX_VERTICES || b.length > MAX_VERTICES) {
+            return null;
+        }
+        Polygon pa = f.createPolygon(closed(a));
+        Polygon pb = f.createPolygon(closed(b));
+        LinearRing ringB = pb.getExteriorRing();
+        double tol = 1e-6 * Math.sqrt(pb.getArea());
+        IndexedFacetDistance toB = new IndexedFacetDistance(ringB);
+        boolean[] offB = new boolean[a.length];
+        for (int i = 0; i < a.length; i++) {
+            offB[i] = toB.distance(f.createPoint(a[i])) > tol;
+        }
+        if (!anyPocket(pb, a, offB, holes)) {
+            return null; // no two neighbouring vertices of a inside the slot's side of b: no slot (and no overlay)
+        }
+        List<Slot> slots = new ArrayList<>();
+        // the slot is material in b and not in a: a notch of a's shell, an arm of a's hole
+        Geometry d = holes ? OverlayNGRobust.overlay(pa, pb, OverlayNG.DIFFERENCE)
+                : OverlayNGRobust.overlay(pb, pa, OverlayNG.DIFFERENCE);
+        {
+            for (int k = 0; k < d.getNumGeometries(); k++) {
+                Geometry c = d.getGeometryN(k);
+                double diagonal = c.getEnvelopeInternal().getDiameter();
+                // a slot's length is at most the diagonal and its area below length² / ASPECT: a cheap first test
+                if (c instanceof Polygon part && part.getArea() > 0 && diagonal * diagonal > ASPECT * part.getArea()) {
+                    Slot s = slot(f, part, a, b, ringB, offB, tol);
+                    if (s == null && holes) {
+                        s = byEndWall(f, part, a, b, offB, tol);
+                    }
+                    if (s != null) {
+                        slots.add(s);
+                    }
+                }
+            }
+        }
+        return slots.isEmpty() ? null : spiked(a, b, slots);
+    }
+
+    /**
+     * Whether two neighbouring vertices of a lie off b's ring where a slot's end wall would be: inside b (a's
+     * shell), outside b (a's hole).
+     */
+    private static boolean anyPocket(Polygon pb, Coordinate[] a, boolean[] offB, boolean holes) {
+        org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator in =
+                new org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator(pb);
+        boolean previous = false;
+        boolean first = false;
+        for (int i = 0; i < a.length; i++) {
+            boolean pocket = offB[i] && (in.locate(a[i]) == org.locationtech.jts.geom.Location.INTERIOR) != holes;
+            if (pocket && previous) {
+                return true;
+            }
+            first = i == 0 ? pocket : first;
+            previous = pocket;
+        }
+        return previous && first;
+    }
+
+    /** The slot this part of the symmetric difference is, or null. */
+    private static Slot slot(GeometryFactory f, Polygon part, Coordinate[] a, Coordinate[] b, LinearRing ringB,
+            boolean[] offB, double tol) {
+        int n = a.length;
+        boolean[] inner = new boolean[n];
+        int count = 0;
+        org.locationtech.jts.geom.Envelope near = new org.locationtech.jts.geom.Envelope(part.getEnvelopeInternal());
+        near.expandBy(tol);
+        for (int i = 0; i < n; i++) {
+            inner[i] = offB[i] && near.contains(a[i]) && part.distance(f.createPoint(a[i])) < tol;
+            count += inner[i] ? 1 : 0;
+        }
+        int first = runStart(inner);
+        if (count < 2 || count > n - 2 || first < 0) {
+            return null;
+        }
+        int last = (first + count - 1) % n;
+        int m1 = (first - 1 + n) % n;
+        int m2 = (last + 1) % n;
+        Coordinate x1 = crossing(f, a[m1], a[first], ringB);
+        Coordinate x2 = crossing(f, a[m2], a[last], ringB);
+        Coordinate mid = new Coordinate((x1.x + x2.x) / 2, (x1.y + x2.y) / 2);
+        int side = sideOf(b, mid);
+        Coordinate p = project(b[side], b[(side + 1) % b.length], mid);
+        if (p.distance(b[side]) <= tol || p.distance(b[(side + 1) % b.length]) <= tol) {
+            return null; // at a corner of b: no side to run straight through once the spike is cut
+        }
+        // the end wall: the side between inner vertices whose middle lies deepest from the mouth
+        int end = -1;
+        double deepest = -1;
+        for (int s = 0; s + 1 < count; s++) {
+            int i = (first + s) % n;
+            Coordinate c = new Coordinate((a[i].x + a[(i + 1) % n].x) / 2, (a[i].y + a[(i + 1) % n].y) / 2);
+            if (c.distance(p) > deepest) {
+                deepest = c.distance(p);
+                end = i;
+            }
+        }
+        Coordinate t = new Coordinate((a[end].x + a[(end + 1) % n].x) / 2, (a[end].y + a[(end + 1) % n].y) / 2);
+        double length = p.distance(t);
+        double width = part.getArea() / length;
+        if (!(length > ASPECT * width) || !(length > ASPECT * x1.distance(x2))) {
+            return null;
+        }
+        LineString spike = f.createLineString(new Coordinate[] {p, t});
+        if (!part.buffer(tol).covers(spike)) {
+            return null;
+        }
+        return new Slot(side, p, t, m1, end, m2);
+    }
+
+    /**
+     * The longest slot inside this part found from its end wall, or null: a side k of a between two walls that run
+     * back from it in opposite directions (within {@link #WALLS}), whose centre line meets b's ring at P before the
+     * walls end; the walls are a's vertices from k back and from k + 1 on until they pass P's line across the slot
+     * (the part that b cuts off is the slot, though the rest of the part may run on along a's other sides).
+     */
+    private static Slot byEndWall(GeometryFactory f, Polygon part, Coordinate[] a, Coordinate[] b, boolean[] offB,
+            double tol) {
+        int n = a.length;
+        Slot best = null;
+        double bestLength = 0;
+        org.locationtech.jts.geom.Envelope near = new org.locationtech.jts.geom.Envelope(part.getEnvelopeInternal());
+        near.expandBy(tol);
+        Geometry covering = null;
+        IndexedFacetDistance toA = null;
+        for (int k = 0; k < n; k++) {
+            int k1 = (k + 1) % n;
+            if (!offB[k] || !offB[k1] || !near.contains(a[k]) || !near.contains(a[k1])
+                    || part.distance(f.createPoint(mid(a[k], a[k1]))) > tol) {
+                continue;
+            }
+            Coordinate prev = a[(k - 1 + n) % n];
+            Coordinate next = a[(k + 2) % n];
+            double[] in = unit(prev, a[k]);
+            double[] out = unit(a[k1], next);
+            if (in[0] * -out[0] + in[1] * -out[1] < Math.cos(Math.toRadians(WALLS))) {
+                continue; // the walls beside the end wall are not opposite
+            }
+            double[] u = unit(new Coordinate(0, 0), new Coordinate(out[0] - in[0], out[1] - in[1]));
+            covering = covering != null ? covering : part.buffer(tol);
+            toA = toA != null ? toA : new IndexedFacetDistance(f.createLinearRing(closed(a)));
+            Slot c = widest(f, a, b, k, u, tol, covering, toA);
+            if (c != null && c.p().distance(c.t()) > bestLength) {
+                best = c;
+                bestLength = c.p().distance(c.t());
+            }
+        }
+        return best;
+    }
+
+    /**
+     * The slot with end wall k whose centre line runs along u inside the part; else, of those whose line turns from
+     * u by at most {@link #WALLS} (in steps of a degree) and runs inside it, the one whose line keeps farthest from
+     * a's ring (down the middle of a slot whose walls jog, through its narrowest place); or null.
+     */
+    private static Slot widest(GeometryFactory f, Coordinate[] a, Coordinate[] b, int k, double[] u, double tol,
+            Geometry covering, IndexedFacetDistance toA) {
+        Slot straight = along(a, b, k, u, tol);
+        if (straight != null && covering.covers(f.createLineString(new Coordinate[] {straight.p(), straight.t()}))) {
+            return straight; // along the walls' own direction: they keep it (and their right angles)
+        }
+        Slot best = null;
+        double clearance = -1;
+        for (int deg = (int) -WALLS; deg <= WALLS; deg++) {
+            double r = Math.toRadians(deg);
+            double[] v = {u[0] * Math.cos(r) - u[1] * Math.sin(r), u[0] * Math.sin(r) + u[1] * Math.cos(r)};
+            Slot c = along(a, b, k, v, tol);
+            if (c == null || !covering.covers(f.createLineString(new Coordinate[] {c.p(), c.t()}))) {
+                continue;
+            }
+            double least = Double.POSITIVE_INFINITY;
+            for (int i = 1; i < 10; i++) {
+                double w = i / 10.0;
+                Coordinate q = new Coordinate(c.t().x + w * (c.p().x - c.t().x), c.t().y + w * (c.p().y - c.t().y));
+                least = Math.min(least, toA.distance(f.createPoint(q)));
+            }
+            if (least > clearance) {
+                clearance = least;
+                best = c;
+            }
+        }
+        return best;
+    }
+
+    /**
+     * The slot with end wall k of a and centre line from its middle along u, or null: the ray meets b's ring inside a
+     * side, the walls reach it and it is longer than {@value #ASPECT} widths (not yet checked to run inside the part).
+     */
+    private static Slot along(Coordinate[] a, Coordinate[] b, int k, double[] u, double tol) {
+        int k1 = (k + 1) % a.length;
+        Coordinate t = mid(a[k], a[k1]);
+        double[] hit = {Double.POSITIVE_INFINITY, -1};
+        ray(b, t, u, hit);
+        if (hit[1] < 0) {
+            return null;
+        }
+        int side = (int) hit[1];
+        Coordinate p = new Coordinate(t.x + hit[0] * u[0], t.y + hit[0] * u[1]);
+        double jog = a[k].distance(a[k1]) / 4;
+        int left = wallEnd(a, k, -1, t, u, hit[0], jog);
+        int right = wallEnd(a, k1, 1, t, u, hit[0], jog);
+        double width = 2 * Math.max(halfWidth(a, left, k, t, u, hit[0]), halfWidth(a, k1, right, t, u, hit[0]));
+        if (left < 0 || right < 0 || left == right || !(hit[0] > ASPECT * width)
+                || p.distance(b[side]) <= tol || p.distance(b[(side + 1) % b.length]) <= tol) {
+            return null;
+        }
+        return new Slot(side, p, t, left, k, right);
+    }
+
+    /** How far the walls of a slot may turn from opposite (degrees): δ's default. */
+    static final double WALLS = TafbmOptions.DEFAULT_ANGLE_TOLERANCE;
+
+    /**
+     * From vertex {@code from} along a (step −1 back, +1 on), where the wall ends: the first vertex whose place along
+     * the centre line (from t along u) reaches the mouth, or the corner where the wall turns away (a side neither
+     * along the centre line within {@link #WALLS} nor a jog shorter than {@code jog}); −1 when it turns back first.
+     */
+    private static int wallEnd(Coordinate[] a, int from, int step, Coordinate t, double[] u, double mouth,
+            double jog) {
+        int n = a.length;
+        int i = from;
+        double cos = Math.cos(Math.toRadians(WALLS));
+        for (int s = 0; s < n / 2; s++) {
+            int j = ((i + step) % n + n) % n;
+            double along = (a[j].x - t.x) * u[0] + (a[j].y - t.y) * u[1];
+            double[] d = unit(a[i], a[j]);
+            boolean wall = d[0] * u[0] + d[1] * u[1] >= cos;
+            if (!wall && a[i].distance(a[j]) >= jog) {
+                return s == 0 ? -1 : i; // the wall turns away at i
+            }
+            if (along >= mouth) {
+                return j;
+            }
+            if (along < -1e-9 * mouth) {
+                return -1;
+            }
+            i = j;
+        }
+        return -1;
+    }
+
+    /**
+     * The largest distance from the centre line (from t along u) of a's wall between from and to (cyclic), up to
+     * where it crosses the mouth's line across the slot (at {@code mouth} along u).
+     */
+    private static double halfWidth(Coordinate[] a, int from, int to, Coordinate t, double[] u, double mouth) {
+        if (from < 0 || to < 0) {
+            return Double.POSITIVE_INFINITY;
+        }
+        int n = a.length;
+        double most = 0;
+        for (int i = from; i != to; i = (i + 1) % n) {
+            Coordinate s = a[i];
+            Coordinate e = a[(i + 1) % n];
+            double as = (s.x - t.x) * u[0] + (s.y - t.y) * u[1];
+            double ae = (e.x - t.x) * u[0] + (e.y - t.y) * u[1];
+            double ps = (s.x - t.x) * u[1] - (s.y - t.y) * u[0];
+            double pe = (e.x - t.x) * u[1] - (e.y - t.y) * u[0];
+            // the side's part short of the mouth: clip at the mouth's line
+            if (as > mouth && ae < mouth) {
+                ps = ps + (pe - ps) * (as - mouth) / (as - ae);
+            } else if (ae > mouth && as < mouth) {
+                pe = ps + (pe - ps) * (mouth - as) / (ae - as);
+            }
+            most = Math.max(most, Math.max(as <= mouth || ae < mouth ? Math.abs(ps) : 0,
+                    ae <= mouth || as < mouth ? Math.abs(pe) : 0));
+        }
+        return most;
+    }
+
+    /** Lowers hit {distance, side} to the nearest side of the ring the ray q + s·u (s &gt; 0) crosses. */
+    private static void ray(Coordinate[] ring, Coordinate q, double[] u, double[] hit) {
+        for (int i = 0; i < ring.length; i++) {
+            Coordinate s = ring[i];
+            Coordinate e = ring[(i + 1) % ring.length];
+            double ex = e.x - s.x;
+            double ey = e.y - s.y;
+            double den = u[0] * ey - u[1] * ex;
+            if (den == 0) {
+                continue;
+            }
+            double wx = s.x - q.x;
+            double wy = s.y - q.y;
+            double d = (wx * ey - wy * ex) / den;
+            double along = (wx * u[1] - wy * u[0]) / den;
+            if (d > 0 && along >= 0 && along <= 1 && d < hit[0]) {
+                hit[0] = d;
+                hit[1] = i;
+            }
+        }
+    }
+
+    private static Coordinate mid(Coordinate s, Coordinate e) {
+        return new Coordinate((s.x + e.x) / 2, (s.y + e.y) / 2);
+    }
+
+    private static double[] unit(Coordinate s, Coordinate e) {
+        double l = Math.hypot(e.x - s.x, e.y - s.y);
+        return new double[] {(e.x - s.x) / l, (e.y - s.y) / l};
+    }
+
+    /** The start of the one cyclic run of marked vertices, or −1 when they are not one run. */
+    private static int runStart(boolean[] marked) {
+        int n = marked.length;
+        int starts = 0;
+        int start = -1;
+        for (int i = 0; i < n; i++) {
+            if (marked[i] && !marked[(i - 1 + n) % n]) {
+                starts++;
+                start = i;
+            }
+        }
+        return starts == 1 ? start : -1;
+    }
+
+    /** Where a's side from the mouth corner m (on or beyond b's ring) to the inner vertex i meets b's ring. */
+    private static Coordinate crossing(GeometryFactory f, Coordinate m, Coordinate i, LinearRing ringB) {
+        Geometry hit = f.createLineString(new Coordinate[] {m, i}).intersection(ringB);
+        if (hit.isEmpty()) {
+            return DistanceOp.nearestPoints(ringB, f.createPoint(m))[0];
+        }
+        Coordinate best = null;
+        for (Coordinate c : hit.getCoordinates()) {
+            if (best == null || c.distance(i) < best.distance(i)) {
+                best = c;
+            }
+        }
+        return best;
+    }
+
+    /** The side of the ring nearest the point. */
+    private static int sideOf(Coordinate[] ring, Coordinate c) {
+        int best = 0;
+        double bestD = Double.POSITIVE_INFINITY;
+        for (int i = 0; i < ring.length; i++) {
+            double d = project(ring[i], ring[(i + 1) % ring.length], c).distance(c);
+            if (d < bestD) {
+                bestD = d;
+                best = i;
+            }
+        }
+        return best;
+    }
+
+    /** The point of segment s-e nearest c. */
+    private static Coordinate project(Coordinate s, Coordinate e, Coordinate c) {
+        double dx = e.x - s.x;
+        double dy = e.y - s.y;
+        double t = ((c.x - s.x) * dx + (c.y - s.y) * dy) / (dx * dx + dy * dy);
+        t = Math.max(0, Math.min(1, t));
+        return new Coordinate(s.x + t * dx, s.y + t * dy);
+    }
+
+    /** b's ring with each slot's P, T, P inserted into its side, in order along it. */
+    private static Spiked spiked(Coordinate[] a, Coordinate[] b, List<Slot> slots) {
+        List<Coordinate> out = new ArrayList<>();
+        List<Integer> forced = new ArrayList<>();
+        int[][] walls = new int[slots.size()][];
+        for (int k = 0; k < b.length; k++) {
+            out.add(b[k].copy());
+            forced.add(-1);
+            final int side = k;
+            List<Integer> here = new ArrayList<>();
+            for (int s = 0; s < slots.size(); s++) {
+                if (slots.get(s).side() == side) {
+                    here.add(s);
+                }
+            }
+            here.sort(Comparator.comparingDouble(s -> b[side].distance(slots.get(s).p())));
+            for (int s : here) {
+                Slot slot = slots.get(s);
+                int at = out.size();
+                out.add(slot.p().copy());
+                out.add(slot.t().copy());
+                out.add(slot.p().copy());
+                forced.addAll(List.of(slot.mouthStart(), slot.endWall(), slot.mouthEnd()));
+                walls[s] = new int[] {at, at + 1, at + 1, at + 2};
+            }
+        }
+        int[] f = forced.stream().mapToInt(Integer::intValue).toArray();
+        return new Spiked(out.toArray(new Coordinate[0]), f, walls);
+    }
+
+    private static Coordinate[] closed(Coordinate[] open) {
+        Coordinate[] c = Arrays.copyOf(open, open.length + 1);
+        c[open.length] = open[0];
+        return c;
+    }
+}
