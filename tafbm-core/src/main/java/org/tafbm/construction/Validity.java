@@ -63,15 +63,41 @@ public final class Validity {
         return IsValidOp.isValid(factory.createPolygon(factory.createLinearRing(shell), rings));
     }
 
+    /**
+     * {@link #isValidPolygon}'s decision for a shell the caller has found simple and counter-clockwise, and holes
+     * of which the first {@code simpleHoles} it has found simple (either orientation), each by
+     * {@link #isSimpleShell}'s rule ({@code RingPlan.isSimple} answers by it): on the fast path, where that rule is
+     * the pairwise scan's, those rings are not scanned again; above it, the full test.
+     */
+    public static boolean isValidPolygon(Coordinate[] shell, Coordinate[][] holes, int simpleHoles,
+            GeometryFactory factory) {
+        int total = shell.length;
+        for (Coordinate[] h : holes) {
+            total += h.length;
+        }
+        if (total <= SCAN_LIMIT + 1 + holes.length) {
+            return holesValid(shell, holes, simpleHoles);
+        }
+        return isValidPolygon(shell, holes, factory);
+    }
+
     /** The polygon test by pairwise scan (the fast path's rule; any size, O(m²)). */
     static boolean isValidPolygonScan(Coordinate[] shell, Coordinate[][] holes) {
         if (shell.length < 4 || !(Rings.signedArea(shell) > 0) || !isSimple(shell)) {
             return false;
         }
+        return holesValid(shell, holes, 0);
+    }
+
+    /**
+     * The scan's tests of the holes against a simple counter-clockwise shell, skipping the simplicity scan of the
+     * first {@code simpleHoles} holes (simple by the caller's test of the same rule).
+     */
+    private static boolean holesValid(Coordinate[] shell, Coordinate[][] holes, int simpleHoles) {
         for (int i = 0; i < holes.length; i++) {
             Coordinate[] h = holes[i];
-            if (h.length < 4 || !(Math.abs(Rings.signedArea(h)) > 0) || !isSimple(h) || ringsMeet(h, shell)
-                    || !PointLocation.isInRing(h[0], shell)) {
+            if (h.length < 4 || !(Math.abs(Rings.signedArea(h)) > 0) || i >= simpleHoles && !isSimple(h)
+                    || ringsMeet(h, shell) || !PointLocation.isInRing(h[0], shell)) {
                 return false;
             }
             for (int j = 0; j < i; j++) {
@@ -174,17 +200,34 @@ public final class Validity {
         return true;
     }
 
-    /** Whether any side of one closed ring touches or crosses any side of the other. */
+    /**
+     * Whether any side of one closed ring touches or crosses any side of the other. A side of s outside r's
+     * envelope is outside the box of every side of r, so only the sides of s that reach into it are paired with
+     * r's: O(|r| + |s|) plus those pairs, the same decision as testing all pairs.
+     */
     static boolean ringsMeet(Coordinate[] r, Coordinate[] s) {
-        for (int i = 0; i + 1 < r.length; i++) {
-            Coordinate p0 = r[i];
-            Coordinate p1 = r[i + 1];
-            double minx = Math.min(p0.x, p1.x);
-            double maxx = Math.max(p0.x, p1.x);
-            double miny = Math.min(p0.y, p1.y);
-            double maxy = Math.max(p0.y, p1.y);
-            for (int j = 0; j + 1 < s.length; j++) {
-                if (!outsideBox(minx, miny, maxx, maxy, s[j], s[j + 1]) && intersects(p0, p1, s[j], s[j + 1])) {
+        double minx = Double.POSITIVE_INFINITY;
+        double miny = Double.POSITIVE_INFINITY;
+        double maxx = Double.NEGATIVE_INFINITY;
+        double maxy = Double.NEGATIVE_INFINITY;
+        for (Coordinate c : r) {
+            // Math.min and max keep a NaN, which then never excludes a side (as in the pairwise test)
+            minx = Math.min(minx, c.x);
+            miny = Math.min(miny, c.y);
+            maxx = Math.max(maxx, c.x);
+            maxy = Math.max(maxy, c.y);
+        }
+        for (int j = 0; j + 1 < s.length; j++) {
+            Coordinate q0 = s[j];
+            Coordinate q1 = s[j + 1];
+            if (outsideBox(minx, miny, maxx, maxy, q0, q1)) {
+                continue;
+            }
+            for (int i = 0; i + 1 < r.length; i++) {
+                Coordinate p0 = r[i];
+                Coordinate p1 = r[i + 1];
+                if (!outsideBox(Math.min(p0.x, p1.x), Math.min(p0.y, p1.y), Math.max(p0.x, p1.x),
+                        Math.max(p0.y, p1.y), q0, q1) && intersects(p0, p1, q0, q1)) {
                     return true;
                 }
             }

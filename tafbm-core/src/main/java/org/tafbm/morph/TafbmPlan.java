@@ -5,6 +5,8 @@ import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.GeometryFactory;
 import org.locationtech.jts.geom.LinearRing;
 import org.locationtech.jts.geom.Polygon;
+import org.locationtech.jts.geom.impl.CoordinateArraySequence;
+import org.locationtech.jts.geom.impl.CoordinateArraySequenceFactory;
 import org.tafbm.construction.RingPlan;
 import org.tafbm.construction.Validity;
 
@@ -139,7 +141,7 @@ public final class TafbmPlan extends PairPlan {
         if (outer == null || !shell.isSimple(outer, factory)) {
             return ValidityRepair.nearerEnd(a, b, g);
         }
-        LinearRing shellRing = factory.createLinearRing(outer);
+        LinearRing shellRing = ring(outer);
         int courtyards = cut == null ? 0 : cut.length - 1;
         int holes = matchedHoles.length + oneSidedHoles.length + courtyards;
         if (holes == 0) {
@@ -196,7 +198,8 @@ public final class TafbmPlan extends PairPlan {
 
     private MorphResult finish(LinearRing shellRing, Coordinate[][] rings, Coordinate[] centres, boolean broken,
             double g) {
-        if (!broken && Validity.isValidPolygon(shellRing.getCoordinates(), rings, factory)) {
+        // the shell passed shell.isSimple and, unless broken, every matched hole its plan's isSimple (same rule)
+        if (!broken && Validity.isValidPolygon(shellRing.getCoordinates(), rings, matchedHoles.length, factory)) {
             return MorphResult.ok(polygon(shellRing, rings), g);
         }
         return ValidityRepair.fitHoles(factory, shellRing, rings, centres, g);
@@ -205,9 +208,20 @@ public final class TafbmPlan extends PairPlan {
     private Polygon polygon(LinearRing shellRing, Coordinate[][] rings) {
         LinearRing[] holes = new LinearRing[rings.length];
         for (int i = 0; i < holes.length; i++) {
-            holes[i] = factory.createLinearRing(rings[i]);
+            holes[i] = ring(rings[i]);
         }
         return factory.createPolygon(shellRing, holes);
+    }
+
+    /**
+     * A ring of new plain coordinates this evaluation built: with JTS's default sequence factory, the sequence it
+     * would make (dimension 3, no measures) without its scan of every coordinate for the dimension.
+     */
+    private LinearRing ring(Coordinate[] built) {
+        if (factory.getCoordinateSequenceFactory() == CoordinateArraySequenceFactory.instance()) {
+            return factory.createLinearRing(new CoordinateArraySequence(built, 3, 0));
+        }
+        return factory.createLinearRing(built);
     }
 
     private static Coordinate[] copy(Coordinate[] c) {

@@ -227,6 +227,71 @@ class ValidityTest {
         assertThat(refused).isGreaterThan(2_000);
     }
 
+    /**
+     * ringsMeet pairs only the sides of s that reach into r's envelope with r's sides: the decision of testing
+     * every pair of sides (written out here), on random grid rings that touch, cross, nest and lie apart.
+     */
+    @Test
+    void ringsMeetIsTheAllPairsDecision() {
+        Random random = new Random(1_313);
+        int meet = 0;
+        int apart = 0;
+        for (int k = 0; k < 20_000; k++) {
+            Coordinate[] r = k % 2 == 0 ? randomRing(random, 3 + random.nextInt(8), 12)
+                    : square(random.nextInt(12), random.nextInt(12), 1 + random.nextInt(4));
+            Coordinate[] s = k % 3 == 0 ? walk(random, 40) : randomRing(random, 3 + random.nextInt(8), 12);
+            boolean all = false;
+            for (int i = 0; i + 1 < r.length && !all; i++) {
+                for (int j = 0; j + 1 < s.length && !all; j++) {
+                    all = Validity.intersects(r[i], r[i + 1], s[j], s[j + 1]);
+                }
+            }
+            assertThat(Validity.ringsMeet(r, s)).as("rings %d", k).isEqualTo(all);
+            meet += all ? 1 : 0;
+            apart += all ? 0 : 1;
+        }
+        assertThat(meet).isGreaterThan(2_000);
+        assertThat(apart).isGreaterThan(2_000);
+    }
+
+    /**
+     * The polygon test for a shell and leading holes the caller has found simple skips their scans and decides as
+     * the full test does: random simple shells (squares and combs) with random holes, the first of them simple
+     * ones, below and above the scan limit.
+     */
+    @Test
+    void polygonTestWithKnownSimpleRingsIsTheFullDecision() {
+        Random random = new Random(2_026);
+        GeometryFactory f = NlsPairs.FACTORY;
+        int valid = 0;
+        int invalid = 0;
+        for (int k = 0; k < 3_000; k++) {
+            Coordinate[] shell = k % 3 == 0 ? comb(random, 20 + random.nextInt(200)) : square(0, 0, 24.5);
+            Coordinate[][] holes = randomHoles(random, 1 + random.nextInt(k % 5 == 0 ? 60 : 6));
+            int simple = 0;
+            while (simple < holes.length && Validity.isSimple(holes[simple])) {
+                simple++;
+            }
+            int known = random.nextInt(simple + 1);
+            boolean full = Validity.isValidPolygon(shell, holes, f);
+            assertThat(Validity.isSimpleShell(shell, f)).as("shell %d", k).isTrue();
+            assertThat(Validity.isValidPolygon(shell, holes, known, f)).as("polygon %d", k).isEqualTo(full);
+            valid += full ? 1 : 0;
+            invalid += full ? 0 : 1;
+        }
+        assertThat(valid).isGreaterThan(300);
+        assertThat(invalid).isGreaterThan(300);
+    }
+
+    /** A simple counter-clockwise comb of about n vertices ({@link #walk} without the moved vertex). */
+    private static Coordinate[] comb(Random random, int n) {
+        Coordinate[] c;
+        do {
+            c = walk(random, n);
+        } while (!Validity.isSimpleCcwRing(c));
+        return c;
+    }
+
     /** Random holes on a half-unit grid inside [0, 24]²: squares, triangles and now and then a random ring. */
     private static Coordinate[][] randomHoles(Random random, int count) {
         Coordinate[][] holes = new Coordinate[count][];
