@@ -191,13 +191,8 @@ public final class RingPlan {
         if (boxes == null || ring.length != outCount + 1) {
             return Validity.isSimpleShell(ring, factory);
         }
-        for (int v = 0; v < outCount; v++) {
-            Coordinate c = ring[v];
-            if (c.x < boxes[4 * v] || c.y < boxes[4 * v + 1] || c.x > boxes[4 * v + 2] || c.y > boxes[4 * v + 3]) {
-                return Validity.isSimpleShell(ring, factory);
-            }
-        }
-        return Validity.isSimpleCcwRing(ring, candidates);
+        int verdict = Validity.isSimpleCcwRingInBoxes(ring, boxes, candidates);
+        return verdict == Validity.OUT_OF_BOX ? Validity.isSimpleShell(ring, factory) : verdict == Validity.SIMPLE;
     }
 
     /** Which vertex is pinned (moves straight from a to b). */
@@ -431,7 +426,9 @@ public final class RingPlan {
     /**
      * The intermediate ring at 0 &lt; g &lt; 1, closed, counter-clockwise as built, starting at the pinned vertex;
      * {@code null} when the closure correction would flip a side (the construction has no valid answer there).
-     * Allocates only the returned array and its coordinates.
+     * Allocates only the returned array and its coordinates (each side's direction and length at g are kept from
+     * the first pass for the second in a per-thread working array, cheaper than computing them twice; rings of
+     * more than 1,024 sides allocate a fresh one).
      */
     public Coordinate[] at(double g) {
         int n = p.length;
@@ -441,11 +438,15 @@ public final class RingPlan {
         double mxx = 0;
         double mxy = 0;
         double myy = 0;
+        double[] u = scratch(3 * n);
         for (int i = 0; i < n; i++) {
             double inv = inverseNorm(i, g, h);
             double ux = (g * dirAx[i] + h * dirBx[i]) * inv;
             double uy = (g * dirAy[i] + h * dirBy[i]) * inv;
             double l = p[i] + q[i] * g;
+            u[3 * i] = ux;
+            u[3 * i + 1] = uy;
+            u[3 * i + 2] = l;
             ex += l * ux;
             ey += l * uy;
             mxx += l * ux * ux;
@@ -461,13 +462,10 @@ public final class RingPlan {
         out[0] = new Coordinate(x, y);
         int written = 1;
         boolean startWritten = true; // whether the vertex where the current side starts is in out
-        for (int s = 0; s < n; s++) {
-            int i = (pin + s) % n;
-            // the directions of the first pass again: recomputed rather than kept, so at(g) allocates only its result
-            double inv = inverseNorm(i, g, h);
-            double ux = (g * dirAx[i] + h * dirBx[i]) * inv;
-            double uy = (g * dirAy[i] + h * dirBy[i]) * inv;
-            double l = p[i] + q[i] * g;
+        for (int s = 0, i = pin; s < n; s++, i = i + 1 == n ? 0 : i + 1) { // i = (pin + s) % n without a division
+            double ux = u[3 * i];
+            double uy = u[3 * i + 1];
+            double l = u[3 * i + 2];
             double corrected = l * (1 - (ux * cx + uy * cy));
             if (l > 0 && !(corrected > 0)) {
                 return null;
@@ -642,6 +640,27 @@ public final class RingPlan {
             y += corrected * uy;
         }
         return true;
+    }
+
+    /**
+     * Per thread, the working array of {@link #at} (a plain double[]: nothing of this library is kept in threads),
+     * grown to the largest ring evaluated on the thread up to {@value #SCRATCH_LIMIT} elements.
+     */
+    private static final ThreadLocal<double[]> SCRATCH = new ThreadLocal<>();
+    /** Larger rings get a fresh working array, so a thread keeps at most 24 KB for them. */
+    private static final int SCRATCH_LIMIT = 3 * 1024;
+
+    /** A working array of at least {@code size} elements (contents undefined), the calling thread's own. */
+    private static double[] scratch(int size) {
+        if (size > SCRATCH_LIMIT) {
+            return new double[size];
+        }
+        double[] s = SCRATCH.get();
+        if (s == null || s.length < size) {
+            s = new double[Math.max(size, Math.min(SCRATCH_LIMIT, 2 * (s == null ? 96 : s.length)))];
+            SCRATCH.set(s);
+        }
+        return s;
     }
 
     /** 1 / |side i's interpolated direction at g| (h = 1 − g) for a side that turns (normalized lerp), else 1. */

@@ -263,6 +263,53 @@ public final class Validity {
         return true;
     }
 
+    /** Verdicts of {@link #isSimpleCcwRingInBoxes}. */
+    public static final int SIMPLE = 1;
+    public static final int NOT_SIMPLE = 0;
+    public static final int OUT_OF_BOX = -1;
+
+    /**
+     * {@link #isSimpleCcwRing(Coordinate[], int[])} in one pass for a ring of at most {@value #SCAN_LIMIT}
+     * vertices whose vertex v the caller expects in the box {minx, miny, maxx, maxy} at {@code 4v} of boxes, and
+     * whose listed pairs are those whose boxes meet: {@link #OUT_OF_BOX} when a vertex is outside its box and no
+     * test failed (then only the full test can say simple), else {@link #SIMPLE} or {@link #NOT_SIMPLE}, the full
+     * test's decision ({@link #isSimpleCcwRing(Coordinate[])}: a failed test here fails it as well).
+     */
+    public static int isSimpleCcwRingInBoxes(Coordinate[] r, double[] boxes, int[] pairs) {
+        int n = r.length - 1;
+        if (n < 3) {
+            return NOT_SIMPLE;
+        }
+        boolean inBoxes = true;
+        double s = 0; // twice the signed area, summed as Rings.signedArea does
+        double x0 = r[0].x;
+        double y0 = r[0].y;
+        for (int i = 0; i < n; i++) {
+            Coordinate p = r[i];
+            Coordinate q = r[i + 1];
+            inBoxes &= !(p.x < boxes[4 * i] || p.y < boxes[4 * i + 1] || p.x > boxes[4 * i + 2]
+                    || p.y > boxes[4 * i + 3]);
+            if (p.equals2D(q) || foldsBack(p, q, r[i + 2 <= n ? i + 2 : 1])) {
+                return NOT_SIMPLE;
+            }
+            s += (p.x - x0) * (q.y - y0) - (q.x - x0) * (p.y - y0);
+        }
+        if (!(s / 2 > 0)) {
+            return NOT_SIMPLE;
+        }
+        for (int k = 0; k < pairs.length; k += 2) {
+            int i = pairs[k];
+            int j = pairs[k + 1];
+            Coordinate p0 = r[i];
+            Coordinate p1 = r[i + 1];
+            if (!outsideBox(Math.min(p0.x, p1.x), Math.min(p0.y, p1.y), Math.max(p0.x, p1.x), Math.max(p0.y, p1.y),
+                    r[j], r[j + 1]) && intersects(p0, p1, r[j], r[j + 1])) {
+                return NOT_SIMPLE;
+            }
+        }
+        return inBoxes ? SIMPLE : OUT_OF_BOX;
+    }
+
     /** Adjacent sides p0p1, p1p2 fold back onto each other: collinear and opposite. */
     private static boolean foldsBack(Coordinate p0, Coordinate p1, Coordinate p2) {
         // only a turn of nearly 180° needs the robust predicate; the plain cross product settles every other corner

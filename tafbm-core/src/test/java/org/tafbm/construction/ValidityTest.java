@@ -283,6 +283,76 @@ class ValidityTest {
         assertThat(invalid).isGreaterThan(300);
     }
 
+    /**
+     * The one-pass test over vertex boxes gives the full test's decision whenever every vertex is in its box, and
+     * otherwise says so unless a test already failed (then the full test fails too): random grid rings, each vertex
+     * with a box around it (now and then one that misses it), and the non-adjacent side pairs whose boxes meet.
+     */
+    @Test
+    void boxedSimplicityTestIsTheFullDecision() {
+        Random random = new Random(7_173);
+        int simple = 0;
+        int notSimple = 0;
+        int outOfBox = 0;
+        for (int k = 0; k < RANDOM_RINGS; k++) {
+            Coordinate[] r = k % 4 == 0 ? walk(random, 20 + random.nextInt(40)) : randomRing(random, 3 + random.nextInt(10));
+            if (Rings.signedArea(r) < 0) {
+                reverse(r);
+            }
+            int n = r.length - 1;
+            double[] boxes = new double[4 * n];
+            for (int v = 0; v < n; v++) {
+                double m = random.nextInt(3) / 2.0;
+                double dx = random.nextInt(40) == 0 ? 3 : 0; // a box that misses its vertex
+                boxes[4 * v] = r[v].x - m + dx;
+                boxes[4 * v + 1] = r[v].y - m;
+                boxes[4 * v + 2] = r[v].x + m + dx;
+                boxes[4 * v + 3] = r[v].y + m;
+            }
+            int verdict = Validity.isSimpleCcwRingInBoxes(r, boxes, meetingPairs(boxes, n));
+            boolean full = Validity.isSimpleCcwRing(r);
+            if (verdict == Validity.OUT_OF_BOX) {
+                outOfBox++;
+                boolean missed = false;
+                for (int v = 0; v < n; v++) {
+                    missed |= r[v].x < boxes[4 * v] || r[v].x > boxes[4 * v + 2];
+                }
+                assertThat(missed).as("ring %d", k).isTrue();
+            } else {
+                assertThat(verdict == Validity.SIMPLE).as("ring %d: %s", k, java.util.Arrays.toString(r))
+                        .isEqualTo(full);
+                simple += full ? 1 : 0;
+                notSimple += full ? 0 : 1;
+            }
+        }
+        assertThat(simple).isGreaterThan(2_000);
+        assertThat(notSimple).isGreaterThan(2_000);
+        assertThat(outOfBox).isGreaterThan(500);
+    }
+
+    /** Non-adjacent sides (i, j) of a ring of n vertices whose boxes (spanned by their end vertices' boxes) meet. */
+    private static int[] meetingPairs(double[] box, int n) {
+        java.util.List<Integer> out = new java.util.ArrayList<>();
+        for (int i = 0; i < n; i++) {
+            for (int j = i + 2; j < n; j++) {
+                if (i == 0 && j == n - 1) {
+                    continue;
+                }
+                int i1 = (i + 1) % n;
+                int j1 = (j + 1) % n;
+                boolean apart = Math.max(box[4 * j + 2], box[4 * j1 + 2]) < Math.min(box[4 * i], box[4 * i1])
+                        || Math.min(box[4 * j], box[4 * j1]) > Math.max(box[4 * i + 2], box[4 * i1 + 2])
+                        || Math.max(box[4 * j + 3], box[4 * j1 + 3]) < Math.min(box[4 * i + 1], box[4 * i1 + 1])
+                        || Math.min(box[4 * j + 1], box[4 * j1 + 1]) > Math.max(box[4 * i + 3], box[4 * i1 + 3]);
+                if (!apart) {
+                    out.add(i);
+                    out.add(j);
+                }
+            }
+        }
+        return out.stream().mapToInt(Integer::intValue).toArray();
+    }
+
     /** A simple counter-clockwise comb of about n vertices ({@link #walk} without the moved vertex). */
     private static Coordinate[] comb(Random random, int n) {
         Coordinate[] c;
