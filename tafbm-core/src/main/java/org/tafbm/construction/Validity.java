@@ -317,7 +317,8 @@ public final class Validity {
         double uy = p1.y - p0.y;
         double vx = p2.x - p1.x;
         double vy = p2.y - p1.y;
-        return ux * vx + uy * vy < 0 && Math.abs(ux * vy - uy * vx) <= 1e-9 * (Math.abs(ux) + Math.abs(uy))
+        // (& rather than &&: both plain tests are cheap, and right angles make the sign of the first a coin toss)
+        return ux * vx + uy * vy < 0 & Math.abs(ux * vy - uy * vx) <= 1e-9 * (Math.abs(ux) + Math.abs(uy))
                 * (Math.abs(vx) + Math.abs(vy)) && Orientation.index(p0, p1, p2) == Orientation.COLLINEAR;
     }
 
@@ -401,8 +402,9 @@ public final class Validity {
      * cannot meet, and the exact test is skipped.
      */
     static boolean outsideBox(double minx, double miny, double maxx, double maxy, Coordinate q0, Coordinate q1) {
-        return Math.max(q0.x, q1.x) < minx || Math.min(q0.x, q1.x) > maxx
-                || Math.max(q0.y, q1.y) < miny || Math.min(q0.y, q1.y) > maxy;
+        // | rather than ||: one well-predicted branch instead of four that are not
+        return Math.max(q0.x, q1.x) < minx | Math.min(q0.x, q1.x) > maxx
+                | Math.max(q0.y, q1.y) < miny | Math.min(q0.y, q1.y) > maxy;
     }
 
 }
