@@ -28,9 +28,10 @@ import org.tafbm.morph.TafbmMorpher;
  * TafbmPlan.evaluate does (read in its source): every regular result's shell is checked for simplicity
  * ({@code RingPlan.isSimple}: only the side pairs whose plan-time vertex boxes meet, O(m) plus candidates, and the
  * full all-pairs scan {@link Validity#isSimpleShell} whenever a vertex leaves its box); a result with holes is
- * checked as a whole with {@link Validity#isValidPolygon} (an all-pairs scan over all its rings); where that
- * fails, the hole repair fits each hole with JTS {@code IsValidOp} (bisection on a shrink factor) and the result
- * is reported as a fallback.
+ * checked as a whole with {@code Validity.isValidPolygon} (its holes: each one's simplicity unless its plan found
+ * it simple, the sides of rings that reach into each other's envelopes, nesting; the shell, already found simple,
+ * is not scanned again); where that fails, the hole repair fits each hole with JTS {@code IsValidOp} (bisection on
+ * a shrink factor) and the result is reported as a fallback.
  *
  * <ul>
  *   <li>{@link #at}: TAFBM at g over the evaluations (pair, g of the sweep) of one subset: {@code noHoles}
@@ -39,8 +40,8 @@ import org.tafbm.morph.TafbmMorpher;
  *   <li>{@link #shellCheck}: the full all-pairs scan ({@link Validity#isSimpleCcwRing}) alone on the shells of the
  *       {@code noHoles} results (precomputed): what the shell check costs when the candidate pairs cannot be
  *       used.</li>
- *   <li>{@link #polygonCheck}: {@code Validity.isValidPolygon} alone on the {@code holesRegular} results
- *       (precomputed).</li>
+ *   <li>{@link #polygonCheck}: the full {@code Validity.isValidPolygon} (shell scan included, which TafbmPlan no
+ *       longer runs) alone on the {@code holesRegular} results (precomputed).</li>
  * </ul>
  * Uses {@code org.tafbm.construction.Validity} to time it. Scores are ns per evaluation.
  */
