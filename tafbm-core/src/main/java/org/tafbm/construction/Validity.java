@@ -63,15 +63,41 @@ public final class Validity {
         return IsValidOp.isValid(factory.createPolygon(factory.createLinearRing(shell), rings));
     }
 
+    /**
+     * {@link #isValidPolygon}'s decision for a shell the caller has found simple and counter-clockwise, and holes
+     * of which the first {@code simpleHoles} it has found simple (either orientation), each by
+     * {@link #isSimpleShell}'s rule ({@code RingPlan.isSimple} answers by it): on the fast path, where that rule is
+     * the pairwise scan's, those rings are not scanned again; above it, the full test.
+     */
+    public static boolean isValidPolygon(Coordinate[] shell, Coordinate[][] holes, int simpleHoles,
+            GeometryFactory factory) {
+        int total = shell.length;
+        for (Coordinate[] h : holes) {
+            total += h.length;
+        }
+        if (total <= SCAN_LIMIT + 1 + holes.length) {
+            return holesValid(shell, holes, simpleHoles);
+        }
+        return isValidPolygon(shell, holes, factory);
+    }
+
     /** The polygon test by pairwise scan (the fast path's rule; any size, O(m²)). */
     static boolean isValidPolygonScan(Coordinate[] shell, Coordinate[][] holes) {
         if (shell.length < 4 || !(Rings.signedArea(shell) > 0) || !isSimple(shell)) {
             return false;
         }
+        return holesValid(shell, holes, 0);
+    }
+
+    /**
+     * The scan's tests of the holes against a simple counter-clockwise shell, skipping the simplicity scan of the
+     * first {@code simpleHoles} holes (simple by the caller's test of the same rule).
+     */
+    private static boolean holesValid(Coordinate[] shell, Coordinate[][] holes, int simpleHoles) {
         for (int i = 0; i < holes.length; i++) {
             Coordinate[] h = holes[i];
-            if (h.length < 4 || !(Math.abs(Rings.signedArea(h)) > 0) || !isSimple(h) || ringsMeet(h, shell)
-                    || !PointLocation.isInRing(h[0], shell)) {
+            if (h.length < 4 || !(Math.abs(Rings.signedArea(h)) > 0) || i >= simpleHoles && !isSimple(h)
+                    || ringsMeet(h, shell) || !PointLocation.isInRing(h[0], shell)) {
                 return false;
             }
             for (int j = 0; j < i; j++) {
@@ -174,17 +200,34 @@ public final class Validity {
         return true;
     }
 
-    /** Whether any side of one closed ring touches or crosses any side of the other. */
+    /**
+     * Whether any side of one closed ring touches or crosses any side of the other. A side of s outside r's
+     * envelope is outside the box of every side of r, so only the sides of s that reach into it are paired with
+     * r's: O(|r| + |s|) plus those pairs, the same decision as testing all pairs.
+     */
     static boolean ringsMeet(Coordinate[] r, Coordinate[] s) {
-        for (int i = 0; i + 1 < r.length; i++) {
-            Coordinate p0 = r[i];
-            Coordinate p1 = r[i + 1];
-            double minx = Math.min(p0.x, p1.x);
-            double maxx = Math.max(p0.x, p1.x);
-            double miny = Math.min(p0.y, p1.y);
-            double maxy = Math.max(p0.y, p1.y);
-            for (int j = 0; j + 1 < s.length; j++) {
-                if (!outsideBox(minx, miny, maxx, maxy, s[j], s[j + 1]) && intersects(p0, p1, s[j], s[j + 1])) {
+        double minx = Double.POSITIVE_INFINITY;
+        double miny = Double.POSITIVE_INFINITY;
+        double maxx = Double.NEGATIVE_INFINITY;
+        double maxy = Double.NEGATIVE_INFINITY;
+        for (Coordinate c : r) {
+            // Math.min and max keep a NaN, which then never excludes a side (as in the pairwise test)
+            minx = Math.min(minx, c.x);
+            miny = Math.min(miny, c.y);
+            maxx = Math.max(maxx, c.x);
+            maxy = Math.max(maxy, c.y);
+        }
+        for (int j = 0; j + 1 < s.length; j++) {
+            Coordinate q0 = s[j];
+            Coordinate q1 = s[j + 1];
+            if (outsideBox(minx, miny, maxx, maxy, q0, q1)) {
+                continue;
+            }
+            for (int i = 0; i + 1 < r.length; i++) {
+                Coordinate p0 = r[i];
+                Coordinate p1 = r[i + 1];
+                if (!outsideBox(Math.min(p0.x, p1.x), Math.min(p0.y, p1.y), Math.max(p0.x, p1.x),
+                        Math.max(p0.y, p1.y), q0, q1) && intersects(p0, p1, q0, q1)) {
                     return true;
                 }
             }
@@ -220,6 +263,53 @@ public final class Validity {
         return true;
     }
 
+    /** Verdicts of {@link #isSimpleCcwRingInBoxes}. */
+    public static final int SIMPLE = 1;
+    public static final int NOT_SIMPLE = 0;
+    public static final int OUT_OF_BOX = -1;
+
+    /**
+     * {@link #isSimpleCcwRing(Coordinate[], int[])} in one pass for a ring of at most {@value #SCAN_LIMIT}
+     * vertices whose vertex v the caller expects in the box {minx, miny, maxx, maxy} at {@code 4v} of boxes, and
+     * whose listed pairs are those whose boxes meet: {@link #OUT_OF_BOX} when a vertex is outside its box and no
+     * test failed (then only the full test can say simple), else {@link #SIMPLE} or {@link #NOT_SIMPLE}, the full
+     * test's decision ({@link #isSimpleCcwRing(Coordinate[])}: a failed test here fails it as well).
+     */
+    public static int isSimpleCcwRingInBoxes(Coordinate[] r, double[] boxes, int[] pairs) {
+        int n = r.length - 1;
+        if (n < 3) {
+            return NOT_SIMPLE;
+        }
+        boolean inBoxes = true;
+        double s = 0; // twice the signed area, summed as Rings.signedArea does
+        double x0 = r[0].x;
+        double y0 = r[0].y;
+        for (int i = 0; i < n; i++) {
+            Coordinate p = r[i];
+            Coordinate q = r[i + 1];
+            inBoxes &= !(p.x < boxes[4 * i] || p.y < boxes[4 * i + 1] || p.x > boxes[4 * i + 2]
+                    || p.y > boxes[4 * i + 3]);
+            if (p.equals2D(q) || foldsBack(p, q, r[i + 2 <= n ? i + 2 : 1])) {
+                return NOT_SIMPLE;
+            }
+            s += (p.x - x0) * (q.y - y0) - (q.x - x0) * (p.y - y0);
+        }
+        if (!(s / 2 > 0)) {
+            return NOT_SIMPLE;
+        }
+        for (int k = 0; k < pairs.length; k += 2) {
+            int i = pairs[k];
+            int j = pairs[k + 1];
+            Coordinate p0 = r[i];
+            Coordinate p1 = r[i + 1];
+            if (!outsideBox(Math.min(p0.x, p1.x), Math.min(p0.y, p1.y), Math.max(p0.x, p1.x), Math.max(p0.y, p1.y),
+                    r[j], r[j + 1]) && intersects(p0, p1, r[j], r[j + 1])) {
+                return NOT_SIMPLE;
+            }
+        }
+        return inBoxes ? SIMPLE : OUT_OF_BOX;
+    }
+
     /** Adjacent sides p0p1, p1p2 fold back onto each other: collinear and opposite. */
     private static boolean foldsBack(Coordinate p0, Coordinate p1, Coordinate p2) {
         // only a turn of nearly 180° needs the robust predicate; the plain cross product settles every other corner
@@ -227,7 +317,8 @@ public final class Validity {
         double uy = p1.y - p0.y;
         double vx = p2.x - p1.x;
         double vy = p2.y - p1.y;
-        return ux * vx + uy * vy < 0 && Math.abs(ux * vy - uy * vx) <= 1e-9 * (Math.abs(ux) + Math.abs(uy))
+        // (& rather than &&: both plain tests are cheap, and right angles make the sign of the first a coin toss)
+        return ux * vx + uy * vy < 0 & Math.abs(ux * vy - uy * vx) <= 1e-9 * (Math.abs(ux) + Math.abs(uy))
                 * (Math.abs(vx) + Math.abs(vy)) && Orientation.index(p0, p1, p2) == Orientation.COLLINEAR;
     }
 
@@ -311,8 +402,9 @@ public final class Validity {
      * cannot meet, and the exact test is skipped.
      */
     static boolean outsideBox(double minx, double miny, double maxx, double maxy, Coordinate q0, Coordinate q1) {
-        return Math.max(q0.x, q1.x) < minx || Math.min(q0.x, q1.x) > maxx
-                || Math.max(q0.y, q1.y) < miny || Math.min(q0.y, q1.y) > maxy;
+        // | rather than ||: one well-predicted branch instead of four that are not
+        return Math.max(q0.x, q1.x) < minx | Math.min(q0.x, q1.x) > maxx
+                | Math.max(q0.y, q1.y) < miny | Math.min(q0.y, q1.y) > maxy;
     }
 
 }

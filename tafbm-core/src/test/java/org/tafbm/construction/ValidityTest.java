@@ -227,6 +227,141 @@ class ValidityTest {
         assertThat(refused).isGreaterThan(2_000);
     }
 
+    /**
+     * ringsMeet pairs only the sides of s that reach into r's envelope with r's sides: the decision of testing
+     * every pair of sides (written out here), on random grid rings that touch, cross, nest and lie apart.
+     */
+    @Test
+    void ringsMeetIsTheAllPairsDecision() {
+        Random random = new Random(1_313);
+        int meet = 0;
+        int apart = 0;
+        for (int k = 0; k < 20_000; k++) {
+            Coordinate[] r = k % 2 == 0 ? randomRing(random, 3 + random.nextInt(8), 12)
+                    : square(random.nextInt(12), random.nextInt(12), 1 + random.nextInt(4));
+            Coordinate[] s = k % 3 == 0 ? walk(random, 40) : randomRing(random, 3 + random.nextInt(8), 12);
+            boolean all = false;
+            for (int i = 0; i + 1 < r.length && !all; i++) {
+                for (int j = 0; j + 1 < s.length && !all; j++) {
+                    all = Validity.intersects(r[i], r[i + 1], s[j], s[j + 1]);
+                }
+            }
+            assertThat(Validity.ringsMeet(r, s)).as("rings %d", k).isEqualTo(all);
+            meet += all ? 1 : 0;
+            apart += all ? 0 : 1;
+        }
+        assertThat(meet).isGreaterThan(2_000);
+        assertThat(apart).isGreaterThan(2_000);
+    }
+
+    /**
+     * The polygon test for a shell and leading holes the caller has found simple skips their scans and decides as
+     * the full test does: random simple shells (squares and combs) with random holes, the first of them simple
+     * ones, below and above the scan limit.
+     */
+    @Test
+    void polygonTestWithKnownSimpleRingsIsTheFullDecision() {
+        Random random = new Random(2_026);
+        GeometryFactory f = NlsPairs.FACTORY;
+        int valid = 0;
+        int invalid = 0;
+        for (int k = 0; k < 3_000; k++) {
+            Coordinate[] shell = k % 3 == 0 ? comb(random, 20 + random.nextInt(200)) : square(0, 0, 24.5);
+            Coordinate[][] holes = randomHoles(random, 1 + random.nextInt(k % 5 == 0 ? 60 : 6));
+            int simple = 0;
+            while (simple < holes.length && Validity.isSimple(holes[simple])) {
+                simple++;
+            }
+            int known = random.nextInt(simple + 1);
+            boolean full = Validity.isValidPolygon(shell, holes, f);
+            assertThat(Validity.isSimpleShell(shell, f)).as("shell %d", k).isTrue();
+            assertThat(Validity.isValidPolygon(shell, holes, known, f)).as("polygon %d", k).isEqualTo(full);
+            valid += full ? 1 : 0;
+            invalid += full ? 0 : 1;
+        }
+        assertThat(valid).isGreaterThan(300);
+        assertThat(invalid).isGreaterThan(300);
+    }
+
+    /**
+     * The one-pass test over vertex boxes gives the full test's decision whenever every vertex is in its box, and
+     * otherwise says so unless a test already failed (then the full test fails too): random grid rings, each vertex
+     * with a box around it (now and then one that misses it), and the non-adjacent side pairs whose boxes meet.
+     */
+    @Test
+    void boxedSimplicityTestIsTheFullDecision() {
+        Random random = new Random(7_173);
+        int simple = 0;
+        int notSimple = 0;
+        int outOfBox = 0;
+        for (int k = 0; k < RANDOM_RINGS; k++) {
+            Coordinate[] r = k % 4 == 0 ? walk(random, 20 + random.nextInt(40)) : randomRing(random, 3 + random.nextInt(10));
+            if (Rings.signedArea(r) < 0) {
+                reverse(r);
+            }
+            int n = r.length - 1;
+            double[] boxes = new double[4 * n];
+            for (int v = 0; v < n; v++) {
+                double m = random.nextInt(3) / 2.0;
+                double dx = random.nextInt(40) == 0 ? 3 : 0; // a box that misses its vertex
+                boxes[4 * v] = r[v].x - m + dx;
+                boxes[4 * v + 1] = r[v].y - m;
+                boxes[4 * v + 2] = r[v].x + m + dx;
+                boxes[4 * v + 3] = r[v].y + m;
+            }
+            int verdict = Validity.isSimpleCcwRingInBoxes(r, boxes, meetingPairs(boxes, n));
+            boolean full = Validity.isSimpleCcwRing(r);
+            if (verdict == Validity.OUT_OF_BOX) {
+                outOfBox++;
+                boolean missed = false;
+                for (int v = 0; v < n; v++) {
+                    missed |= r[v].x < boxes[4 * v] || r[v].x > boxes[4 * v + 2];
+                }
+                assertThat(missed).as("ring %d", k).isTrue();
+            } else {
+                assertThat(verdict == Validity.SIMPLE).as("ring %d: %s", k, java.util.Arrays.toString(r))
+                        .isEqualTo(full);
+                simple += full ? 1 : 0;
+                notSimple += full ? 0 : 1;
+            }
+        }
+        assertThat(simple).isGreaterThan(2_000);
+        assertThat(notSimple).isGreaterThan(2_000);
+        assertThat(outOfBox).isGreaterThan(500);
+    }
+
+    /** Non-adjacent sides (i, j) of a ring of n vertices whose boxes (spanned by their end vertices' boxes) meet. */
+    private static int[] meetingPairs(double[] box, int n) {
+        java.util.List<Integer> out = new java.util.ArrayList<>();
+        for (int i = 0; i < n; i++) {
+            for (int j = i + 2; j < n; j++) {
+                if (i == 0 && j == n - 1) {
+                    continue;
+                }
+                int i1 = (i + 1) % n;
+                int j1 = (j + 1) % n;
+                boolean apart = Math.max(box[4 * j + 2], box[4 * j1 + 2]) < Math.min(box[4 * i], box[4 * i1])
+                        || Math.min(box[4 * j], box[4 * j1]) > Math.max(box[4 * i + 2], box[4 * i1 + 2])
+                        || Math.max(box[4 * j + 3], box[4 * j1 + 3]) < Math.min(box[4 * i + 1], box[4 * i1 + 1])
+                        || Math.min(box[4 * j + 1], box[4 * j1 + 1]) > Math.max(box[4 * i + 3], box[4 * i1 + 3]);
+                if (!apart) {
+                    out.add(i);
+                    out.add(j);
+                }
+            }
+        }
+        return out.stream().mapToInt(Integer::intValue).toArray();
+    }
+
+    /** A simple counter-clockwise comb of about n vertices ({@link #walk} without the moved vertex). */
+    private static Coordinate[] comb(Random random, int n) {
+        Coordinate[] c;
+        do {
+            c = walk(random, n);
+        } while (!Validity.isSimpleCcwRing(c));
+        return c;
+    }
+
     /** Random holes on a half-unit grid inside [0, 24]²: squares, triangles and now and then a random ring. */
     private static Coordinate[][] randomHoles(Random random, int count) {
         Coordinate[][] holes = new Coordinate[count][];
