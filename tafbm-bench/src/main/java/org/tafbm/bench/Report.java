@@ -886,7 +886,7 @@ public final class Report {
         line("TafbmPlan.evaluate checks every regular result: the shell for simplicity (`RingPlan.isSimple`: only "
                 + "the side pairs whose plan-time vertex boxes meet, and the full all-pairs scan "
                 + "`Validity.isSimpleShell` when a vertex leaves its box), a result with holes as a whole with "
-                + "`Validity.isValidPolygon` (an all-pairs scan over all rings); where that fails, the hole repair "
+                + "`Validity.isValidPolygon` (the shell and the matched holes their plans found simple are not scanned again: it tests the remaining holes' sides, and hole against shell and hole only for sides that reach into the other ring's envelope); where that fails, the hole repair "
                 + "fits each hole with JTS `IsValidOp` (bisection on a shrink factor) and reports a fallback. Here "
                 + "the evaluations of the 1,000 pairs over the sweep are split into three subsets and each is timed "
                 + "alone; `shellCheck` times the full all-pairs scan alone (what the shell check costs without the "
