@@ -21,6 +21,7 @@ public final class BoundedCache<K, V> {
     private static final int MAX_SHARDS = 16;
 
     private final Shard<K, V>[] shards;
+    private final int shardShift;
     private final int capacity;
 
     /**
@@ -34,6 +35,7 @@ public final class BoundedCache<K, V> {
         }
         int n = Integer.highestOneBit(Math.max(1, Math.min(MAX_SHARDS, capacity / 64)));
         this.shards = new Shard[n];
+        this.shardShift = Integer.SIZE - Integer.numberOfTrailingZeros(n);
         int per = capacity / n;
         for (int i = 0; i < n; i++) {
             shards[i] = new Shard<>(per);
@@ -103,10 +105,15 @@ public final class BoundedCache<K, V> {
         }
     }
 
+    /**
+     * The shard from the high bits of the key's hash times the golden ratio. Not from its low bits: each shard's
+     * map picks its bucket from those, so keys of one shard would share them and crowd a 16th of its buckets.
+     */
     private Shard<K, V> shard(K key) {
-        int h = key.hashCode();
-        h ^= (h >>> 16);
-        return shards[h & (shards.length - 1)];
+        if (shards.length == 1) {
+            return shards[0];
+        }
+        return shards[(key.hashCode() * 0x9E3779B9) >>> shardShift];
     }
 
     private static final class Shard<K, V> extends LinkedHashMap<K, V> {

@@ -144,13 +144,19 @@ public final class FeatureMorpher {
 
     /** Morphs features one after another on one thread. */
     public final class Session {
+        // where a and b are in the features' type, found once per type (a reader's features share one)
+        private SimpleFeatureType type;
+        private int detailedIndex;
+        private int generalizedIndex;
+
         private Session() {
         }
 
         /** The geometry to draw for the feature (see the class doc); may be null if it has none at all. */
         public Geometry morph(SimpleFeature f) {
-            Geometry a = geometry(f, detailedName);
-            Geometry b = geometry(f, generalizedName);
+            locate(f.getFeatureType());
+            Geometry a = geometry(f, detailedIndex);
+            Geometry b = geometry(f, generalizedIndex);
             double g = settings.g();
             if (schemaProblem != null) {
                 return shaped(best(a, b, g), false, a, b);
@@ -173,18 +179,7 @@ public final class FeatureMorpher {
                 warn(f, "it cannot be morphed (" + cheap + ")", chosen, a);
                 return shaped(chosen, false, a, b);
             }
-            PlanEntry entry;
-            try {
-                // the lookup key holds a and b themselves; only a miss copies them into the stored key
-                PlanKey key = new PlanKey(a, b, context);
-                entry = plans.getIfPresent(key);
-                if (entry == null) {
-                    entry = plan(a, b);
-                    plans.putIfAbsent(key.detached(), entry);
-                }
-            } catch (RuntimeException e) {
-                entry = PlanEntry.failed("key-error", e.toString());
-            }
+            PlanEntry entry = entry(a, b);
             if (entry.plan() == null) {
                 Geometry chosen = best(a, b, g);
                 warn(f, "it cannot be morphed (" + entry.reason() + ": " + entry.message() + ")", chosen, a);
@@ -204,6 +199,31 @@ public final class FeatureMorpher {
                 warn(f, "the morph at g=" + g + " failed (" + e + ")", chosen, a);
                 return shaped(chosen, false, a, b);
             }
+        }
+
+        /** Finds a and b in the type unless it is the last feature's. */
+        private void locate(SimpleFeatureType t) {
+            if (t != type) {
+                detailedIndex = t.indexOf(detailedName);
+                generalizedIndex = t.indexOf(generalizedName);
+                type = t;
+            }
+        }
+    }
+
+    /** The pair's cached plan, or a new one, cached. */
+    private PlanEntry entry(Geometry a, Geometry b) {
+        try {
+            // the lookup key holds a and b themselves; only a miss copies them into the stored key
+            PlanKey key = new PlanKey(a, b, context);
+            PlanEntry entry = plans.getIfPresent(key);
+            if (entry == null) {
+                entry = plan(a, b);
+                plans.putIfAbsent(key.detached(), entry);
+            }
+            return entry;
+        } catch (RuntimeException e) {
+            return PlanEntry.failed("key-error", e.toString());
         }
     }
 
@@ -227,11 +247,12 @@ public final class FeatureMorpher {
                 + drawn + ": " + why);
     }
 
-    private static Geometry geometry(SimpleFeature f, String name) {
-        if (f.getFeatureType().getDescriptor(name) == null) {
+    /** The attribute at index i of the feature's type (-1: the type has none of that name) if a geometry. */
+    private static Geometry geometry(SimpleFeature f, int i) {
+        if (i < 0) {
             return null;
         }
-        Object v = f.getAttribute(name);
+        Object v = f.getAttribute(i);
         return v instanceof Geometry g ? g : null;
     }
 

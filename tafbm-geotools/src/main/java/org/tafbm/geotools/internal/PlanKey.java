@@ -1,6 +1,7 @@
 package org.tafbm.geotools.internal;
 
 import java.util.Objects;
+import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.CoordinateSequence;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.GeometryFactory;
@@ -9,6 +10,7 @@ import org.locationtech.jts.geom.LinearRing;
 import org.locationtech.jts.geom.MultiPolygon;
 import org.locationtech.jts.geom.Point;
 import org.locationtech.jts.geom.Polygon;
+import org.locationtech.jts.geom.impl.CoordinateArraySequence;
 import org.locationtech.jts.geom.impl.PackedCoordinateSequence;
 import org.locationtech.jts.geom.impl.PackedCoordinateSequenceFactory;
 
@@ -18,7 +20,8 @@ import org.locationtech.jts.geom.impl.PackedCoordinateSequenceFactory;
  * feature id, so an edited building never reuses the plan of its old shape, and two layers holding the same pair
  * share it.
  *
- * <p>The hash is a cheap polynomial over the coordinates' bits, computed once; {@link #equals} then compares
+ * <p>The hash is a cheap polynomial over the structure, each ring's size and the bits of a few of its
+ * coordinates (four at most, evenly spaced), computed once; {@link #equals} then compares
  * both geometries in full (the same class at every level, the same number of parts, rings and coordinates, and
  * every x and y bit for bit, as {@link Double#doubleToLongBits} gives them, so -0.0 differs from 0.0 and NaN
  * equals NaN), so a hash collision never hands out another building's plan. z and m are not part of the key:
@@ -30,6 +33,8 @@ import org.locationtech.jts.geom.impl.PackedCoordinateSequenceFactory;
  */
 public final class PlanKey {
     private static final GeometryFactory PACKED = new GeometryFactory(PackedCoordinateSequenceFactory.DOUBLE_FACTORY);
+    /** The most vertices of a ring that enter the hash. */
+    private static final int HASHED_VERTICES = 4;
 
     private final Geometry detailed;
     private final Geometry generalized;
@@ -55,7 +60,11 @@ public final class PlanKey {
     }
 
     private static int hash(Geometry a, Geometry b, String context) {
-        return 31 * (31 * hash(a) + hash(b)) + context.hashCode();
+        int h = 31 * (31 * hash(a) + hash(b)) + context.hashCode();
+        // spread every bit over the low ones, which hash tables pick buckets from (MurmurHash3's finalizer)
+        h = (h ^ (h >>> 16)) * 0x85EBCA6B;
+        h = (h ^ (h >>> 13)) * 0xC2B2AE35;
+        return h ^ (h >>> 16);
     }
 
     /** The hash of one geometry's type, structure and coordinates (package-private for the collision test). */
@@ -79,10 +88,18 @@ public final class PlanKey {
         return 31 * h + g.getNumGeometries();
     }
 
+    /**
+     * The ring's size and at most {@value #HASHED_VERTICES} of its vertices, evenly spaced: enough to tell
+     * buildings apart (two footprints rarely share a vertex, let alone four), and a constant cost per ring.
+     * Footprints that differ only in other vertices (an edited building and its old shape) share the hash,
+     * and {@link #equals} tells them apart.
+     */
     private static int hash(CoordinateSequence s) {
         int n = s.size();
         int h = n;
-        for (int i = 0; i < n; i++) {
+        int k = Math.min(n, HASHED_VERTICES);
+        for (int j = 0; j < k; j++) {
+            int i = j * n / k;
             h = 31 * (31 * h + Double.hashCode(s.getX(i))) + Double.hashCode(s.getY(i));
         }
         return h;
@@ -133,9 +150,29 @@ public final class PlanKey {
         if (t.size() != n) {
             return false;
         }
+        // the usual hit: a fetched ring (coordinate objects) against a stored one (packed x, y): plain loads
+        if (t instanceof PackedCoordinateSequence.Double p && p.getDimension() == 2
+                && s instanceof CoordinateArraySequence) {
+            return same(s.toCoordinateArray(), p.getRawCoordinates());
+        }
+        if (s instanceof PackedCoordinateSequence.Double p && p.getDimension() == 2
+                && t instanceof CoordinateArraySequence) {
+            return same(t.toCoordinateArray(), p.getRawCoordinates());
+        }
         for (int i = 0; i < n; i++) {
             if (Double.doubleToLongBits(s.getX(i)) != Double.doubleToLongBits(t.getX(i))
                     || Double.doubleToLongBits(s.getY(i)) != Double.doubleToLongBits(t.getY(i))) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /** Coordinates (the sequence's own array, not copied) against packed x, y of the same length. */
+    private static boolean same(Coordinate[] c, double[] xy) {
+        for (int i = 0; i < c.length; i++) {
+            if (Double.doubleToLongBits(c[i].x) != Double.doubleToLongBits(xy[2 * i])
+                    || Double.doubleToLongBits(c[i].y) != Double.doubleToLongBits(xy[2 * i + 1])) {
                 return false;
             }
         }

@@ -36,6 +36,21 @@ class BoundedCacheTest {
     }
 
     @Test
+    void keysWhoseHashesShareTheLowBitsStillUseTheWholeCapacity() {
+        // 16 shards of 625: keys that the low bits would all send to one shard (hashes 0, 16, 32, ... < 2^16)
+        BoundedCache<Integer, Integer> c = new BoundedCache<>(10_000);
+        for (int i = 0; i < 4_096; i++) {
+            c.get(i * 16, k -> k);
+        }
+        assertThat(c.size()).isEqualTo(4_096);
+        AtomicInteger loads = new AtomicInteger();
+        for (int i = 0; i < 4_096; i++) {
+            assertThat(c.get(i * 16, k -> -loads.incrementAndGet())).isEqualTo(i * 16);
+        }
+        assertThat(loads).hasValue(0);
+    }
+
+    @Test
     void putIfAbsentTellsWhetherItStored() {
         BoundedCache<String, Boolean> c = new BoundedCache<>(4);
         assertThat(c.putIfAbsent("a", true)).isTrue();

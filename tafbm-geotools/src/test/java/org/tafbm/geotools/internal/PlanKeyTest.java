@@ -2,17 +2,28 @@ package org.tafbm.geotools.internal;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.CoordinateSequence;
+import org.locationtech.jts.geom.CoordinateSequenceFactory;
+import org.locationtech.jts.geom.CoordinateXY;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.GeometryFactory;
 import org.locationtech.jts.geom.Polygon;
+import org.locationtech.jts.geom.impl.CoordinateArraySequence;
+import org.locationtech.jts.geom.impl.CoordinateArraySequenceFactory;
+import org.locationtech.jts.geom.impl.PackedCoordinateSequence;
+import org.locationtech.jts.geom.impl.PackedCoordinateSequenceFactory;
 import org.locationtech.jts.io.ParseException;
 import org.locationtech.jts.io.WKTReader;
 
 /** The pair-plan cache key: a cheap hash, and on a hash match a full comparison of both geometries. */
 class PlanKeyTest {
     private static final GeometryFactory GF = new GeometryFactory();
+    /** How fetched geometries may hold coordinates: objects, objects without z, packed x y, packed x y z. */
+    private static final List<CoordinateSequenceFactory> STORAGES = List.of(CoordinateArraySequenceFactory.instance(),
+            new TwoDimensional(false), new TwoDimensional(true), PackedCoordinateSequenceFactory.DOUBLE_FACTORY);
     // an L-shaped footprint in EPSG:3067 metres, and its rectangle
     private static final Polygon A = poly("POLYGON ((385100.5 6672100.25, 385130.75 6672100.25, 385130.75 6672112.5,"
             + " 385112.5 6672112.5, 385112.5 6672125, 385100.5 6672125, 385100.5 6672100.25))");
@@ -65,6 +76,60 @@ class PlanKeyTest {
     }
 
     @Test
+    void footprintsDifferingOnlyInAVertexTheHashSkipsAreDifferentKeys() {
+        // A has 7 coordinates; the hash reads 4 of them (0, 1, 3, 5): move vertex 2 by 0.5 m
+        Coordinate[] c = A.getCoordinates();
+        c[2] = new Coordinate(c[2].x, c[2].y - 0.5);
+        Polygon moved = GF.createPolygon(c);
+        assertThat(PlanKey.hash(moved)).isEqualTo(PlanKey.hash(A));
+        PlanKey k = new PlanKey(A, B, "ctx");
+        PlanKey k2 = new PlanKey(moved, B, "ctx");
+        assertThat(k2.hashCode()).isEqualTo(k.hashCode());
+        assertThat(k2).isNotEqualTo(k).isNotEqualTo(k.detached());
+        BoundedCache<PlanKey, String> cache = new BoundedCache<>(16);
+        cache.putIfAbsent(k.detached(), "plan of A");
+        assertThat(cache.getIfPresent(k2)).isNull();
+        cache.putIfAbsent(k2.detached(), "plan of the edited A");
+        assertThat(cache.getIfPresent(new PlanKey(moved.copy(), B, "ctx"))).isEqualTo("plan of the edited A");
+        assertThat(cache.getIfPresent(new PlanKey(A.copy(), B, "ctx"))).isEqualTo("plan of A");
+    }
+
+    @Test
+    void everyOrdinateOfEveryVertexIsComparedInEveryCoordinateStorage() {
+        Polygon withHole = poly("POLYGON ((0 0, 30 0, 30 30, 0 30, 0 0), (10 10, 10 20, 20 20, 20 10, 10 10))");
+        PlanKey stored = new PlanKey(A, withHole, "ctx").detached();
+        for (CoordinateSequenceFactory storage : STORAGES) {
+            GeometryFactory f = new GeometryFactory(storage);
+            Polygon a = (Polygon) f.createGeometry(A);
+            Polygon b = (Polygon) f.createGeometry(withHole);
+            PlanKey same = new PlanKey(a, b, "ctx");
+            assertThat(same).as("%s", storage).isEqualTo(stored).hasSameHashCodeAs(stored);
+            assertThat(stored).as("%s", storage).isEqualTo(same);
+            for (int ring = -1; ring < 1; ring++) {
+                int n = (ring < 0 ? b.getExteriorRing() : b.getInteriorRingN(ring)).getNumPoints();
+                for (int i = 0; i < n; i++) {
+                    for (int ordinate = 0; ordinate < 2; ordinate++) {
+                        Polygon changed = (Polygon) b.copy();
+                        CoordinateSequence s = (ring < 0 ? changed.getExteriorRing()
+                                : changed.getInteriorRingN(ring)).getCoordinateSequence();
+                        s.setOrdinate(i, ordinate, Math.nextUp(s.getOrdinate(i, ordinate)));
+                        changed.geometryChanged();
+                        PlanKey k = new PlanKey(a, changed, "ctx");
+                        assertThat(k).as("%s ring %d vertex %d ordinate %d", storage, ring, i, ordinate)
+                                .isNotEqualTo(stored);
+                        assertThat(stored).isNotEqualTo(k);
+                    }
+                }
+            }
+            // -0.0 and 0.0 are told apart on every path, as in the generic comparison
+            Polygon negativeZero = (Polygon) b.copy();
+            negativeZero.getExteriorRing().getCoordinateSequence().setOrdinate(1, 1, -0.0);
+            negativeZero.geometryChanged();
+            assertThat(new PlanKey(a, negativeZero, "ctx")).as("%s", storage).isNotEqualTo(stored);
+        }
+    }
+
+    @Test
     void theKeyIsTheContentOfBothGeometriesAndTheContext() {
         PlanKey k = new PlanKey(A, B, "ctx");
         assertThat(new PlanKey(A.copy(), B.copy(), "ctx")).isEqualTo(k).hasSameHashCodeAs(k);
@@ -104,5 +169,46 @@ class PlanKeyTest {
         a.geometryChanged();
         assertThat(stored).isEqualTo(new PlanKey(A, withHole, "ctx"));
         assertThat(stored).isNotEqualTo(new PlanKey(a, withHole, "ctx"));
+    }
+
+    /** Two-dimensional coordinates: {@link CoordinateXY} objects, or packed x, y (as the stored key holds them). */
+    private static final class TwoDimensional implements CoordinateSequenceFactory {
+        private final boolean packed;
+
+        TwoDimensional(boolean packed) {
+            this.packed = packed;
+        }
+
+        @Override
+        public CoordinateSequence create(Coordinate[] coordinates) {
+            if (packed) {
+                double[] xy = new double[2 * coordinates.length];
+                for (int i = 0; i < coordinates.length; i++) {
+                    xy[2 * i] = coordinates[i].x;
+                    xy[2 * i + 1] = coordinates[i].y;
+                }
+                return new PackedCoordinateSequence.Double(xy, 2, 0);
+            }
+            Coordinate[] xy = new Coordinate[coordinates.length];
+            for (int i = 0; i < xy.length; i++) {
+                xy[i] = new CoordinateXY(coordinates[i].x, coordinates[i].y);
+            }
+            return new CoordinateArraySequence(xy, 2, 0);
+        }
+
+        @Override
+        public CoordinateSequence create(CoordinateSequence coordSeq) {
+            return create(coordSeq.toCoordinateArray());
+        }
+
+        @Override
+        public CoordinateSequence create(int size, int dimension) {
+            return create(new Coordinate[size]);
+        }
+
+        @Override
+        public String toString() {
+            return packed ? "packed x y" : "CoordinateXY";
+        }
     }
 }
