@@ -250,6 +250,11 @@ public final class Validity {
                 return false;
             }
         }
+        return !anyPairMeets(r, pairs);
+    }
+
+    /** Whether any listed pair of sides (flattened indices: side i runs from r[i] to r[i + 1]) meets. */
+    private static boolean anyPairMeets(Coordinate[] r, int[] pairs) {
         for (int k = 0; k < pairs.length; k += 2) {
             int i = pairs[k];
             int j = pairs[k + 1];
@@ -257,10 +262,10 @@ public final class Validity {
             Coordinate p1 = r[i + 1];
             if (!outsideBox(Math.min(p0.x, p1.x), Math.min(p0.y, p1.y), Math.max(p0.x, p1.x), Math.max(p0.y, p1.y),
                     r[j], r[j + 1]) && intersects(p0, p1, r[j], r[j + 1])) {
-                return false;
+                return true;
             }
         }
-        return true;
+        return false;
     }
 
     /** Verdicts of {@link #isSimpleCcwRingInBoxes}. */
@@ -297,15 +302,8 @@ public final class Validity {
         if (!(s / 2 > 0)) {
             return NOT_SIMPLE;
         }
-        for (int k = 0; k < pairs.length; k += 2) {
-            int i = pairs[k];
-            int j = pairs[k + 1];
-            Coordinate p0 = r[i];
-            Coordinate p1 = r[i + 1];
-            if (!outsideBox(Math.min(p0.x, p1.x), Math.min(p0.y, p1.y), Math.max(p0.x, p1.x), Math.max(p0.y, p1.y),
-                    r[j], r[j + 1]) && intersects(p0, p1, r[j], r[j + 1])) {
-                return NOT_SIMPLE;
-            }
+        if (anyPairMeets(r, pairs)) {
+            return NOT_SIMPLE;
         }
         return inBoxes ? SIMPLE : OUT_OF_BOX;
     }
