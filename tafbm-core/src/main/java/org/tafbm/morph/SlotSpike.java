@@ -36,14 +36,20 @@ import org.tafbm.construction.RingPlan;
  * than a quarter of the end wall) until b's ring crosses the centre line at P, the centre line turned by up to
  * {@link #WALLS} to keep farthest from a's walls (through the narrowest place of walls that jog). Either way its
  * length |PT| must exceed {@value #ASPECT} × its width (area / length, or twice the walls' largest distance from
- * the centre line), its mouth must be narrower than its length / {@value #ASPECT} (so a sliver along a whole side of
+ * the centre line), its mouth must be narrower than its length / {@value #MOUTH} (so a sliver along a whole side of
  * b is no slot), PT must run inside it, and P must lie inside a side of b. The caller keeps the spiked plan only
  * when it is simple at the plan-time probes and {@link #steadier} than the plain one; rings of more than
  * {@value #MAX_VERTICES} vertices are not searched. Stateless.
  */
 final class SlotSpike {
-    /** How much longer than wide a slot is, and at most how much wider its mouth is than its mean width. */
-    static final double ASPECT = 2;
+    /**
+     * How much longer than wide a slot is at least: closed across its width its walls travel half of it, shortened
+     * its end travels its length, so any slot longer than wide is a candidate ({@link #steadier} decides).
+     */
+    static final double ASPECT = 1;
+
+    /** How much longer than its mouth is wide a slot found as a part with a mouth is at least. */
+    static final double MOUTH = 2;
 
     private SlotSpike() {
     }
@@ -208,7 +214,7 @@ final class SlotSpike {
         Coordinate t = new Coordinate((a[end].x + a[(end + 1) % n].x) / 2, (a[end].y + a[(end + 1) % n].y) / 2);
         double length = p.distance(t);
         double width = part.getArea() / length;
-        if (!(length > ASPECT * width) || !(length > ASPECT * x1.distance(x2))) {
+        if (!(length > ASPECT * width) || !(length > MOUTH * x1.distance(x2))) {
             return null;
         }
         LineString spike = f.createLineString(new Coordinate[] {p, t});

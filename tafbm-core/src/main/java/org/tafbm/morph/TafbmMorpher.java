@@ -80,10 +80,11 @@ import org.tafbm.matching.SideMatching;
  * plain one; rings over 256 vertices are not searched) is shortened along its length as the paper's sides shrink,
  * so its end travels the slot's length while Hausdorff(a, b) sees only its half-width: steps between neighbouring g
  * reach 7.82 × 0.01 × Hausdorff(a, b) on the NLS pairs (416819820 at g = 0.99, a 68 m notch whose spiked plan folds
- * at a small tooth by its mouth), then 4.99 (416821422, no slot found), 4.09 (416820296, three notches whose spiked
- * plan is not kept), 3.71 (416821229, no slot found) and 3.54 (417551092); 5 of the 574 pairs step more than 3, 9
- * without spikes (416821371's 64 m courtyard arm went from 7.87 to 1.77). Finding the slots costs an overlay per
- * ring pair at plan time (where a has two vertices in a pocket of b), and a spiked ring 2 × 99 evaluations.
+ * at a small tooth by its mouth), then 4.09 (416820296, a notch that bends on its way in: no straight spike runs
+ * inside it), 3.71 (416821229, no slot found) and 3.54 (417551092); 4 of the 574 pairs step more than 3, 9
+ * without spikes (416821371's 64 m courtyard arm went from 7.87 to 1.77, 416821422's short one from 4.99 to
+ * 2.48). Finding the slots costs an overlay per ring pair at plan time (where a has two vertices in a pocket of b),
+ * and a spiked ring 2 × 99 evaluations.
  */
 public final class TafbmMorpher implements MorphStrategy {
     private final TafbmOptions options;

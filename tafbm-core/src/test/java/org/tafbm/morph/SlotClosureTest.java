@@ -82,6 +82,21 @@ class SlotClosureTest {
         }
     }
 
+    /**
+     * NLS 416821422: a's courtyard has a hammer-headed arm to the north-east, 15 m long and 9 m wide behind b's
+     * courtyard wall, that b's courtyard does not have. Shortened along its length its end moved 4.99 × 0.01 ×
+     * Hausdorff(a, b) per step (at g = 0.92); closed across its width by a spike of b's matched hole, 2.48.
+     */
+    @Test
+    void aShortHammerHeadedCourtyardArmClosesAcrossItsWidth() {
+        NlsPairs.Pair p = NlsPairs.byId("416821422");
+        assertThat(worstStepRatio(p.detailed(), p.generalized())).isLessThan(2.6);
+        TafbmPlan plan = MORPHER.plan(p.detailed(), p.generalized());
+        for (int k = 1; k < 100; k++) {
+            assertThat(plan.at(k / 100.0).getNumInteriorRing()).as("g=" + k / 100.0).isEqualTo(1);
+        }
+    }
+
     /** NLS -2056195325: a 6 m slot in the west wall of a small building (3.49 before, 1.00 now). */
     @Test
     void aSmallRealSlotClosesAcrossItsWidth() {

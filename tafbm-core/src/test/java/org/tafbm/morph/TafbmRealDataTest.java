@@ -232,8 +232,9 @@ class TafbmRealDataTest {
     /**
      * The largest jump measured on the NLS set, as a multiple of 0.01 × Hausdorff(a, b): 7.82 on 416819820 at g = 0.99
      * (a 68 m notch that b fills whose spiked plan folds at a tooth by its mouth, so it is shortened along its length;
-     * see TafbmMorpher's known limits), then 4.99 on 416821422; issue 12 asks for 3. Slots closed across their width
-     * (SlotSpike): 416821371 7.87 to 1.77, 416819422 5.30 to 1.39, 416821340 5.86 to 1.15, -2056195325 3.49 to 1.00.
+     * see TafbmMorpher's known limits), then 4.09 on 416820296; issue 12 asks for 3. Slots closed across their width
+     * (SlotSpike): 416821371 7.87 to 1.77, 416819422 5.30 to 1.39, 416821340 5.86 to 1.15, 416821422 4.99 to 2.48,
+     * -2056195325 3.49 to 1.00.
      */
     static final double MAX_JUMP_RATIO = 7.82;
 
