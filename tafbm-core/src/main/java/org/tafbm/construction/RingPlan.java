@@ -118,30 +118,34 @@ public final class RingPlan {
         int n = outCount;
         double[] box = new double[4 * n];
         double[] step = new double[n];
-        Coordinate[] prev = null;
+        // two vertex arrays swapped per sample: the same values as at(g)'s ring, without its coordinates
+        double[] r = new double[2 * n];
+        double[] prev = null;
         for (double g : SAMPLES) {
-            Coordinate[] r = at(g);
-            if (r == null || r.length != n + 1) {
+            if (!regularAt(g, r)) {
                 return null;
             }
             for (int v = 0; v < n; v++) {
-                Coordinate c = r[v];
+                double x = r[2 * v];
+                double y = r[2 * v + 1];
                 if (prev == null) {
-                    box[4 * v] = c.x;
-                    box[4 * v + 1] = c.y;
-                    box[4 * v + 2] = c.x;
-                    box[4 * v + 3] = c.y;
+                    box[4 * v] = x;
+                    box[4 * v + 1] = y;
+                    box[4 * v + 2] = x;
+                    box[4 * v + 3] = y;
                 } else {
-                    box[4 * v] = Math.min(box[4 * v], c.x);
-                    box[4 * v + 1] = Math.min(box[4 * v + 1], c.y);
-                    box[4 * v + 2] = Math.max(box[4 * v + 2], c.x);
-                    box[4 * v + 3] = Math.max(box[4 * v + 3], c.y);
-                    double dx = c.x - prev[v].x;
-                    double dy = c.y - prev[v].y;
+                    box[4 * v] = Math.min(box[4 * v], x);
+                    box[4 * v + 1] = Math.min(box[4 * v + 1], y);
+                    box[4 * v + 2] = Math.max(box[4 * v + 2], x);
+                    box[4 * v + 3] = Math.max(box[4 * v + 3], y);
+                    double dx = x - prev[2 * v];
+                    double dy = y - prev[2 * v + 1];
                     step[v] = Math.max(step[v], dx * dx + dy * dy); // squared: one root per vertex below
                 }
             }
+            double[] t = prev == null ? new double[2 * n] : prev;
             prev = r;
+            r = t;
         }
         for (int v = 0; v < n; v++) {
             double m = Math.sqrt(step[v]) + tiny; // a trajectory between samples bulges by less than the step
@@ -151,6 +155,67 @@ public final class RingPlan {
             box[4 * v + 3] += m;
         }
         return box;
+    }
+
+    /**
+     * The open vertices {@link #at} gives at g, as x, y pairs into xy, with the same arithmetic; false when at(g) is
+     * null or its ring has not the regular {@code outCount + 1} coordinates.
+     */
+    private boolean regularAt(double g, double[] xy) {
+        int n = p.length;
+        double h = 1 - g;
+        double ex = 0;
+        double ey = 0;
+        double mxx = 0;
+        double mxy = 0;
+        double myy = 0;
+        double[] u = scratch(3 * n);
+        for (int i = 0; i < n; i++) {
+            double inv = inverseNorm(i, g, h);
+            double ux = (g * dirAx[i] + h * dirBx[i]) * inv;
+            double uy = (g * dirAy[i] + h * dirBy[i]) * inv;
+            double l = p[i] + q[i] * g;
+            u[3 * i] = ux;
+            u[3 * i + 1] = uy;
+            u[3 * i + 2] = l;
+            ex += l * ux;
+            ey += l * uy;
+            mxx += l * ux * ux;
+            mxy += l * ux * uy;
+            myy += l * uy * uy;
+        }
+        double det = mxx * myy - mxy * mxy;
+        double cx = det != 0 ? (myy * ex - mxy * ey) / det : 0;
+        double cy = det != 0 ? (mxx * ey - mxy * ex) / det : 0;
+        double x = g * pinAx + h * pinBx;
+        double y = g * pinAy + h * pinBy;
+        xy[0] = x;
+        xy[1] = y;
+        int written = 1;
+        boolean startWritten = true;
+        for (int s = 0, i = pin; s < n; s++, i = i + 1 == n ? 0 : i + 1) {
+            double ux = u[3 * i];
+            double uy = u[3 * i + 1];
+            double l = u[3 * i + 2];
+            double corrected = l * (1 - (ux * cx + uy * cy));
+            if (l > 0 && !(corrected > 0)) {
+                return false;
+            }
+            x += corrected * ux;
+            y += corrected * uy;
+            if (corrected < tiny && startWritten) {
+                continue;
+            }
+            if (emit[i] && written < outCount) {
+                xy[2 * written] = x;
+                xy[2 * written + 1] = y;
+                written++;
+            }
+            startWritten = emit[i];
+        }
+        // at's closed(): the ring is regular only when all outCount vertices are written and none merge at the end
+        return written == outCount && !(written > 1 && Math.abs(xy[2 * written - 2] - xy[0])
+                + Math.abs(xy[2 * written - 1] - xy[1]) < tiny);
     }
 
     /** Non-adjacent output sides (i, j) whose end-vertex boxes overlap, flattened. */
