@@ -4,7 +4,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Comparator;
 import java.util.List;
-import org.locationtech.jts.algorithm.distance.DiscreteHausdorffDistance;
+import org.locationtech.jts.algorithm.RobustLineIntersector;
 import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.GeometryFactory;
@@ -84,24 +84,138 @@ final class SlotSpike {
      * part of the ring jump is not kept.
      */
     static boolean steadier(RingPlan spiked, RingPlan plain, GeometryFactory f) {
-        return largestStep(spiked, f) < largestStep(plain, f);
+        Coordinate[][] rs = rings(spiked);
+        Coordinate[][] rp = rings(plain);
+        if (rs == null) {
+            return false; // the spiked plan has no answer somewhere: its step is infinite
+        }
+        if (rp == null) {
+            return true;
+        }
+        double plainStep = largestStep(rp, f, Double.POSITIVE_INFINITY);
+        // the spiked plan's steps are measured only until one reaches the plain plan's largest
+        return largestStep(rs, f, plainStep) < plainStep;
     }
 
-    private static double largestStep(RingPlan plan, GeometryFactory f) {
-        double most = 0;
-        Geometry previous = null;
+    /** The plan's rings at g = 1/100 … 99/100, or null where it has none. */
+    private static Coordinate[][] rings(RingPlan plan) {
+        Coordinate[][] rings = new Coordinate[99][];
         for (int k = 1; k < 100; k++) {
-            Coordinate[] c = plan.at(k / 100.0);
-            if (c == null) {
-                return Double.POSITIVE_INFINITY;
+            rings[k - 1] = plan.at(k / 100.0);
+            if (rings[k - 1] == null) {
+                return null;
             }
-            Geometry ring = f.createLineString(c);
-            if (previous != null) {
-                most = Math.max(most, DiscreteHausdorffDistance.distance(previous, ring));
+        }
+        return rings;
+    }
+
+    /** Slack on the vertex bound, far above the rounding of a point-to-segment distance. */
+    private static final double BOUND_SLACK = 1 + 1e-9;
+
+    /**
+     * The largest Hausdorff distance between neighbouring rings (JTS's discrete Hausdorff distance of the lines).
+     * Steps are visited by decreasing upper bound, the largest distance between like-numbered vertices (which
+     * bounds the step where the rings have the same vertex count, as each vertex is that near a vertex of the
+     * other ring), and the visit stops once no bound left can exceed the largest step found: the same value as
+     * measuring every step, with a fraction of the distance computations. It stops as well at the first step of
+     * at least {@code enough} (then that step, not necessarily the largest, is returned).
+     */
+    private static double largestStep(Coordinate[][] rings, GeometryFactory f, double enough) {
+        int steps = rings.length - 1;
+        double[] bound = new double[steps];
+        Integer[] order = new Integer[steps];
+        for (int k = 0; k < steps; k++) {
+            bound[k] = vertexBound(rings[k], rings[k + 1]);
+            order[k] = k;
+        }
+        Arrays.sort(order, (x, y) -> Double.compare(bound[y], bound[x]));
+        double most = 0;
+        for (int k : order) {
+            if (bound[k] * BOUND_SLACK <= most) {
+                break;
             }
-            previous = ring;
+            most = Math.max(most, Math.max(orientedDistance(rings[k], rings[k + 1]),
+                    orientedDistance(rings[k + 1], rings[k])));
+            if (most >= enough) {
+                break;
+            }
         }
         return most;
+    }
+
+    /**
+     * The largest distance from a vertex of p to the line through q's vertices: what JTS's
+     * {@code DiscreteHausdorffDistance} measures one way (each vertex to its closest point on each segment, as
+     * {@code LineSegment.closestPoint} finds it), with squared distances compared and one root per vertex.
+     */
+    static double orientedDistance(Coordinate[] p, Coordinate[] q) {
+        double most = 0;
+        for (Coordinate c : p) {
+            double best = Double.POSITIVE_INFINITY;
+            double bx = 0;
+            double by = 0;
+            for (int j = 0; j + 1 < q.length; j++) {
+                Coordinate s = q[j];
+                Coordinate e = q[j + 1];
+                double dx = e.x - s.x;
+                double dy = e.y - s.y;
+                double len2 = dx * dx + dy * dy;
+                double r = c.equals2D(s) ? 0 : c.equals2D(e) ? 1 : ((c.x - s.x) * dx + (c.y - s.y) * dy) / len2;
+                double px;
+                double py;
+                if (r > 0 && r < 1) {
+                    px = s.x + r * dx;
+                    py = s.y + r * dy;
+                } else {
+                    boolean toStart = Math.hypot(s.x - c.x, s.y - c.y) < Math.hypot(e.x - c.x, e.y - c.y);
+                    px = toStart ? s.x : e.x;
+                    py = toStart ? s.y : e.y;
+                }
+                double d2 = (px - c.x) * (px - c.x) + (py - c.y) * (py - c.y);
+                if (d2 < best) {
+                    best = d2;
+                    bx = px - c.x;
+                    by = py - c.y;
+                }
+            }
+            most = Math.max(most, Math.hypot(bx, by));
+        }
+        return most;
+    }
+
+    /**
+     * An upper bound of the Hausdorff distance of two closed rings of the same vertex count: each vertex's distance
+     * to the two sides of the other ring at its like-numbered vertex (the least over some sides is at least the
+     * least over all); infinity for rings of different vertex counts.
+     */
+    private static double vertexBound(Coordinate[] p, Coordinate[] q) {
+        if (p.length != q.length) {
+            return Double.POSITIVE_INFINITY;
+        }
+        return Math.max(localDistance(p, q), localDistance(q, p));
+    }
+
+    private static double localDistance(Coordinate[] p, Coordinate[] q) {
+        int last = q.length - 2; // side j runs from q[j] to q[j + 1]; side last closes the ring
+        double most = 0;
+        for (int i = 0; i < p.length; i++) {
+            int before = i == 0 ? last : i - 1;
+            int after = i > last ? 0 : i;
+            double d = Math.min(segmentDistance(p[i], q[before], q[before + 1]),
+                    segmentDistance(p[i], q[after], q[after + 1]));
+            most = Math.max(most, d);
+        }
+        return most;
+    }
+
+    private static double segmentDistance(Coordinate c, Coordinate s, Coordinate e) {
+        double dx = e.x - s.x;
+        double dy = e.y - s.y;
+        double r = ((c.x - s.x) * dx + (c.y - s.y) * dy) / (dx * dx + dy * dy);
+        if (r > 0 && r < 1) {
+            return Math.hypot(s.x + r * dx - c.x, s.y + r * dy - c.y);
+        }
+        return Math.min(Math.hypot(s.x - c.x, s.y - c.y), Math.hypot(e.x - c.x, e.y - c.y));
     }
 
     /** One slot: where its spike leaves b's side {@code side} (P), its tip T, and a's vertices it is matched to. */
@@ -160,6 +274,9 @@ final class SlotSpike {
     private static boolean anyPocket(Polygon pb, Coordinate[] a, boolean[] offB, boolean holes) {
         org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator in =
                 new org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator(pb);
+        if (!holes && !anyReflexOffB(a, offB)) {
+            return false;
+        }
         boolean previous = false;
         boolean first = false;
         for (int i = 0; i < a.length; i++) {
@@ -171,6 +288,23 @@ final class SlotSpike {
             previous = pocket;
         }
         return previous && first;
+    }
+
+    /**
+     * Whether a reflex vertex of a's shell (a right turn of its counter-clockwise ring) lies off b's ring. A notch of
+     * a that b fills turns a's ring back on itself inside b: it enters b's material with a left turn where it leaves
+     * b's ring (or crosses it), so the half turn that brings it back out is made at vertices off b's ring, and one of
+     * them turns right. Without one there is no slot, and no overlay is needed to say so.
+     */
+    private static boolean anyReflexOffB(Coordinate[] a, boolean[] offB) {
+        int n = a.length;
+        for (int i = 0; i < n; i++) {
+            if (offB[i] && org.locationtech.jts.algorithm.Orientation.index(a[(i - 1 + n) % n], a[i], a[(i + 1) % n])
+                    == org.locationtech.jts.algorithm.Orientation.CLOCKWISE) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /** The slot this part of the symmetric difference is, or null. */
@@ -431,17 +565,21 @@ final class SlotSpike {
 
     /** Where a's side from the mouth corner m (on or beyond b's ring) to the inner vertex i meets b's ring. */
     private static Coordinate crossing(GeometryFactory f, Coordinate m, Coordinate i, LinearRing ringB) {
-        Geometry hit = f.createLineString(new Coordinate[] {m, i}).intersection(ringB);
-        if (hit.isEmpty()) {
-            return DistanceOp.nearestPoints(ringB, f.createPoint(m))[0];
-        }
+        // the points where side m-i meets b's ring, as the overlay's noder finds them (the same robust segment
+        // intersector), without building an overlay per side of a
+        RobustLineIntersector li = new RobustLineIntersector();
+        Coordinate[] r = ringB.getCoordinates();
         Coordinate best = null;
-        for (Coordinate c : hit.getCoordinates()) {
-            if (best == null || c.distance(i) < best.distance(i)) {
-                best = c;
+        for (int j = 0; j + 1 < r.length; j++) {
+            li.computeIntersection(m, i, r[j], r[j + 1]);
+            for (int k = 0; k < li.getIntersectionNum(); k++) {
+                Coordinate c = li.getIntersection(k);
+                if (best == null || c.distance(i) < best.distance(i)) {
+                    best = c.copy();
+                }
             }
         }
-        return best;
+        return best != null ? best : DistanceOp.nearestPoints(ringB, f.createPoint(m))[0];
     }
 
     /** The side of the ring nearest the point. */
