@@ -164,29 +164,9 @@ public final class RingPlan {
     private boolean regularAt(double g, double[] xy) {
         int n = p.length;
         double h = 1 - g;
-        double ex = 0;
-        double ey = 0;
-        double mxx = 0;
-        double mxy = 0;
-        double myy = 0;
-        double[] u = scratch(3 * n);
-        for (int i = 0; i < n; i++) {
-            double inv = inverseNorm(i, g, h);
-            double ux = (g * dirAx[i] + h * dirBx[i]) * inv;
-            double uy = (g * dirAy[i] + h * dirBy[i]) * inv;
-            double l = p[i] + q[i] * g;
-            u[3 * i] = ux;
-            u[3 * i + 1] = uy;
-            u[3 * i + 2] = l;
-            ex += l * ux;
-            ey += l * uy;
-            mxx += l * ux * ux;
-            mxy += l * ux * uy;
-            myy += l * uy * uy;
-        }
-        double det = mxx * myy - mxy * mxy;
-        double cx = det != 0 ? (myy * ex - mxy * ey) / det : 0;
-        double cy = det != 0 ? (mxx * ey - mxy * ex) / det : 0;
+        double[] u = firstPass(g, h);
+        double cx = u[3 * n];
+        double cy = u[3 * n + 1];
         double x = g * pinAx + h * pinBx;
         double y = g * pinAy + h * pinBy;
         xy[0] = x;
@@ -506,29 +486,9 @@ public final class RingPlan {
     public Coordinate[] at(double g) {
         int n = p.length;
         double h = 1 - g;
-        double ex = 0;
-        double ey = 0;
-        double mxx = 0;
-        double mxy = 0;
-        double myy = 0;
-        double[] u = scratch(3 * n);
-        for (int i = 0; i < n; i++) {
-            double inv = inverseNorm(i, g, h);
-            double ux = (g * dirAx[i] + h * dirBx[i]) * inv;
-            double uy = (g * dirAy[i] + h * dirBy[i]) * inv;
-            double l = p[i] + q[i] * g;
-            u[3 * i] = ux;
-            u[3 * i + 1] = uy;
-            u[3 * i + 2] = l;
-            ex += l * ux;
-            ey += l * uy;
-            mxx += l * ux * ux;
-            mxy += l * ux * uy;
-            myy += l * uy * uy;
-        }
-        double det = mxx * myy - mxy * mxy;
-        double cx = det != 0 ? (myy * ex - mxy * ey) / det : 0;
-        double cy = det != 0 ? (mxx * ey - mxy * ex) / det : 0;
+        double[] u = firstPass(g, h);
+        double cx = u[3 * n];
+        double cy = u[3 * n + 1];
         Coordinate[] out = new Coordinate[outCount + 1];
         double x = g * pinAx + h * pinBx;
         double y = g * pinAy + h * pinBy;
@@ -691,35 +651,17 @@ public final class RingPlan {
     private boolean positions(double g, double[] xs, double[] ys) {
         int n = p.length;
         double h = 1 - g;
-        double ex = 0;
-        double ey = 0;
-        double mxx = 0;
-        double mxy = 0;
-        double myy = 0;
-        for (int i = 0; i < n; i++) {
-            double inv = inverseNorm(i, g, h);
-            double ux = (g * dirAx[i] + h * dirBx[i]) * inv;
-            double uy = (g * dirAy[i] + h * dirBy[i]) * inv;
-            double l = p[i] + q[i] * g;
-            ex += l * ux;
-            ey += l * uy;
-            mxx += l * ux * ux;
-            mxy += l * ux * uy;
-            myy += l * uy * uy;
-        }
-        double det = mxx * myy - mxy * mxy;
-        double cx = det != 0 ? (myy * ex - mxy * ey) / det : 0;
-        double cy = det != 0 ? (mxx * ey - mxy * ex) / det : 0;
+        double[] u = firstPass(g, h);
+        double cx = u[3 * n];
+        double cy = u[3 * n + 1];
         double x = g * pinAx + h * pinBx;
         double y = g * pinAy + h * pinBy;
-        for (int s = 0; s < n; s++) {
-            int i = (pin + s) % n;
+        for (int s = 0, i = pin; s < n; s++, i = i + 1 == n ? 0 : i + 1) {
             xs[i] = x;
             ys[i] = y;
-            double inv = inverseNorm(i, g, h);
-            double ux = (g * dirAx[i] + h * dirBx[i]) * inv;
-            double uy = (g * dirAy[i] + h * dirBy[i]) * inv;
-            double l = p[i] + q[i] * g;
+            double ux = u[3 * i];
+            double uy = u[3 * i + 1];
+            double l = u[3 * i + 2];
             double corrected = l * (1 - (ux * cx + uy * cy));
             if (l > 0 && !(corrected > 0)) {
                 return false;
@@ -731,12 +673,46 @@ public final class RingPlan {
     }
 
     /**
+     * The first pass of the construction at g (h = 1 − g), shared by {@link #at}, the box samples and
+     * {@link #atCut}: each side's interpolated direction (nlerp) and length (eq. 10-13) into the calling thread's
+     * working array, 3 per side, and after them the closure correction (cx, cy), the least length-weighted change
+     * λ'_i = λ_i(1 − u_iᵀc) that closes the ring.
+     */
+    private double[] firstPass(double g, double h) {
+        int n = p.length;
+        double ex = 0;
+        double ey = 0;
+        double mxx = 0;
+        double mxy = 0;
+        double myy = 0;
+        double[] u = scratch(3 * n + 2);
+        for (int i = 0; i < n; i++) {
+            double inv = inverseNorm(i, g, h);
+            double ux = (g * dirAx[i] + h * dirBx[i]) * inv;
+            double uy = (g * dirAy[i] + h * dirBy[i]) * inv;
+            double l = p[i] + q[i] * g;
+            u[3 * i] = ux;
+            u[3 * i + 1] = uy;
+            u[3 * i + 2] = l;
+            ex += l * ux;
+            ey += l * uy;
+            mxx += l * ux * ux;
+            mxy += l * ux * uy;
+            myy += l * uy * uy;
+        }
+        double det = mxx * myy - mxy * mxy;
+        u[3 * n] = det != 0 ? (myy * ex - mxy * ey) / det : 0;
+        u[3 * n + 1] = det != 0 ? (mxx * ey - mxy * ex) / det : 0;
+        return u;
+    }
+
+    /**
      * Per thread, the working array of {@link #at} (a plain double[]: nothing of this library is kept in threads),
      * grown to the largest ring evaluated on the thread up to {@value #SCRATCH_LIMIT} elements.
      */
     private static final ThreadLocal<double[]> SCRATCH = new ThreadLocal<>();
     /** Larger rings get a fresh working array, so a thread keeps at most 24 KB for them. */
-    private static final int SCRATCH_LIMIT = 3 * 1024;
+    private static final int SCRATCH_LIMIT = 3 * 1024 + 2;
 
     /** A working array of at least {@code size} elements (contents undefined), the calling thread's own. */
     private static double[] scratch(int size) {
