@@ -6,7 +6,6 @@ import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
-import java.util.concurrent.CyclicBarrier;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
@@ -64,36 +63,9 @@ class ConcurrentRenderingTest {
         }
 
         MorphProcess.sharedPlans().clear(); // the threads race to fill it
-        ExecutorService pool = Executors.newFixedThreadPool(8);
-        CyclicBarrier start = new CyclicBarrier(8);
-        try {
-            List<Future<Integer>> results = new ArrayList<>();
-            for (int t = 0; t < 8; t++) {
-                int thread = t;
-                results.add(pool.submit(() -> {
-                    start.await(30, TimeUnit.SECONDS);
-                    int checked = 0;
-                    for (int round = 0; round < 3; round++) {
-                        int i = (thread + round) % SCALES.length;
-                        Map<String, Geometry> got = geometries(NlsLayer.render(tx, source, view, SCALES[i]));
-                        assertThat(got.keySet()).containsExactlyElementsOf(expected.get(i).keySet());
-                        for (Map.Entry<String, Geometry> e : got.entrySet()) {
-                            assertThat(e.getValue().equalsExact(expected.get(i).get(e.getKey())))
-                                    .as("%s at 1:%s on thread %d", e.getKey(), SCALES[i], thread).isTrue();
-                            checked++;
-                        }
-                    }
-                    return checked;
-                }));
-            }
-            int total = 0;
-            for (Future<Integer> f : results) {
-                total += f.get(120, TimeUnit.SECONDS);
-            }
-            assertThat(total).isEqualTo(8 * 3 * NlsLayer.pairs().size());
-        } finally {
-            pool.shutdownNow();
-        }
+        int total = ParallelRenders.eightThreads(expected, SCALES, 3,
+                i -> geometries(NlsLayer.render(tx, source, view, SCALES[i])), 120);
+        assertThat(total).isEqualTo(8 * 3 * NlsLayer.pairs().size());
         assertThat(MorphProcess.sharedPlans().size()).isLessThanOrEqualTo(MorphProcess.sharedPlans().capacity());
     }
 

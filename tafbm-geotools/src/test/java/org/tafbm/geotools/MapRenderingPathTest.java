@@ -10,11 +10,6 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
-import java.util.concurrent.CyclicBarrier;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
-import java.util.concurrent.Future;
-import java.util.concurrent.TimeUnit;
 import org.geotools.api.data.SimpleFeatureSource;
 import org.geotools.api.feature.simple.SimpleFeature;
 import org.geotools.api.filter.expression.Expression;
@@ -170,36 +165,9 @@ class MapRenderingPathTest {
             expected.add(geometries(NlsMapLayer.render(tx, source, view, s)));
         }
         MorphProcess.sharedMapPlans().clear(); // the threads race to fill it
-        ExecutorService pool = Executors.newFixedThreadPool(8);
-        CyclicBarrier start = new CyclicBarrier(8);
-        try {
-            List<Future<Integer>> results = new ArrayList<>();
-            for (int t = 0; t < 8; t++) {
-                int thread = t;
-                results.add(pool.submit(() -> {
-                    start.await(30, TimeUnit.SECONDS);
-                    int checked = 0;
-                    for (int round = 0; round < 2; round++) {
-                        int i = (thread + round) % scales.length;
-                        Map<String, Geometry> got = geometries(NlsMapLayer.render(tx, source, view, scales[i]));
-                        assertThat(got.keySet()).containsExactlyElementsOf(expected.get(i).keySet());
-                        for (Map.Entry<String, Geometry> en : got.entrySet()) {
-                            assertThat(en.getValue().equalsExact(expected.get(i).get(en.getKey())))
-                                    .as("%s at 1:%s on thread %d", en.getKey(), scales[i], thread).isTrue();
-                            checked++;
-                        }
-                    }
-                    return checked;
-                }));
-            }
-            int total = 0;
-            for (Future<Integer> f : results) {
-                total += f.get(300, TimeUnit.SECONDS);
-            }
-            assertThat(total).isPositive();
-        } finally {
-            pool.shutdownNow();
-        }
+        int total = ParallelRenders.eightThreads(expected, scales, 2,
+                i -> geometries(NlsMapLayer.render(tx, source, view, scales[i])), 300);
+        assertThat(total).isPositive();
         assertThat(MorphProcess.sharedMapPlans().size()).isLessThanOrEqualTo(
                 MorphProcess.sharedMapPlans().capacity());
     }
