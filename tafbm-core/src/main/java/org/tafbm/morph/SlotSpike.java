@@ -37,9 +37,11 @@ import org.tafbm.construction.RingPlan;
  * {@link #WALLS} to keep farthest from a's walls (through the narrowest place of walls that jog). Either way its
  * length |PT| must exceed {@value #ASPECT} × its width (area / length, or twice the walls' largest distance from
  * the centre line), its mouth must be narrower than its length / {@value #MOUTH} (so a sliver along a whole side of
- * b is no slot), PT must run inside it, and P must lie inside a side of b. The caller keeps the spiked plan only
- * when it is simple at the plan-time probes and {@link #steadier} than the plain one; rings of more than
- * {@value #MAX_VERTICES} vertices are not searched. Stateless.
+ * b is no slot), PT must run inside it, and P must lie inside a side of b, except where b's mouth bends at one
+ * corner of b off a's ring (b's notch a V): there P is that corner (a cut that keeps it), matched to the slot's
+ * first vertex of a off b's ring, so each side of the V keeps the wall of a beside it instead of growing from
+ * nothing. The caller keeps the spiked plan only when it is simple at the plan-time probes and {@link #steadier}
+ * than the plain one; rings of more than {@value #MAX_VERTICES} vertices are not searched. Stateless.
  */
 final class SlotSpike {
     /**
@@ -56,7 +58,7 @@ final class SlotSpike {
 
     /**
      * b's ring with the spikes of a's slots, the split points they force, and per spike its ring indices {P, T, T,
-     * P'} (the two walls P→T and T→P').
+     * P', mergeP} (the two walls P→T and T→P'; mergeP 0 when P is a corner of b, 1 when inside a side).
      *
      * @param ring b's ring with the spikes (open, counter-clockwise)
      * @param forced per vertex of ring, the vertex of a its split point is given at, else −1
@@ -68,7 +70,7 @@ final class SlotSpike {
             for (int k = 0; k < walls.length; k++) {
                 int[] w = walls[k];
                 cuts[k] = new int[] {plan.vertexOfB(w[0]), plan.vertexOfB(w[1]), plan.vertexOfB(w[2]),
-                    plan.vertexOfB(w[3]), 1, 0, 0};
+                    plan.vertexOfB(w[3]), w[4], 0, 0};
             }
             return cuts;
         }
@@ -105,7 +107,11 @@ final class SlotSpike {
     }
 
     /** One slot: where its spike leaves b's side {@code side} (P), its tip T, and a's vertices it is matched to. */
-    private record Slot(int side, Coordinate p, Coordinate t, int mouthStart, int endWall, int mouthEnd) {
+    private record Slot(int side, Coordinate p, Coordinate t, int mouthStart, int endWall, int mouthEnd,
+            boolean corner) {
+        Slot(int side, Coordinate p, Coordinate t, int mouthStart, int endWall, int mouthEnd) {
+            this(side, p, t, mouthStart, endWall, mouthEnd, false);
+        }
     }
 
     /**
@@ -197,7 +203,12 @@ final class SlotSpike {
         Coordinate mid = new Coordinate((x1.x + x2.x) / 2, (x1.y + x2.y) / 2);
         int side = sideOf(b, mid);
         Coordinate p = project(b[side], b[(side + 1) % b.length], mid);
-        if (p.distance(b[side]) <= tol || p.distance(b[(side + 1) % b.length]) <= tol) {
+        int corner = mouthCorner(f, part, a, b, tol);
+        if (corner >= 0) {
+            // b's mouth bends at one corner (a V): the spike starts there, so b's sides beside it keep a's walls
+            side = corner;
+            p = b[corner];
+        } else if (p.distance(b[side]) <= tol || p.distance(b[(side + 1) % b.length]) <= tol) {
             return null; // at a corner of b: no side to run straight through once the spike is cut
         }
         // the end wall: the side between inner vertices whose middle lies deepest from the mouth
@@ -221,7 +232,29 @@ final class SlotSpike {
         if (!part.buffer(tol).covers(spike)) {
             return null;
         }
-        return new Slot(side, p, t, m1, end, m2);
+        return corner >= 0 ? new Slot(side, p, t, first, end, m2, true) : new Slot(side, p, t, m1, end, m2);
+    }
+
+    /** The one corner of b on the part's boundary off a's ring (where b's mouth bends), or −1. */
+    private static int mouthCorner(GeometryFactory f, Polygon part, Coordinate[] a, Coordinate[] b, double tol) {
+        int found = -1;
+        for (int k = 0; k < b.length; k++) {
+            if (part.distance(f.createPoint(b[k])) < tol && distanceToRing(a, b[k]) > tol) {
+                if (found >= 0) {
+                    return -1;
+                }
+                found = k;
+            }
+        }
+        return found;
+    }
+
+    private static double distanceToRing(Coordinate[] ring, Coordinate c) {
+        double least = Double.POSITIVE_INFINITY;
+        for (int i = 0; i < ring.length; i++) {
+            least = Math.min(least, project(ring[i], ring[(i + 1) % ring.length], c).distance(c));
+        }
+        return least;
     }
 
     /**
@@ -485,12 +518,22 @@ final class SlotSpike {
             here.sort(Comparator.comparingDouble(s -> b[side].distance(slots.get(s).p())));
             for (int s : here) {
                 Slot slot = slots.get(s);
+                if (slot.corner()) {
+                    // the spike starts at b's corner k itself: out to T and back to a copy of it
+                    int at = out.size() - 1;
+                    forced.set(at, slot.mouthStart());
+                    out.add(slot.t().copy());
+                    out.add(slot.p().copy());
+                    forced.addAll(List.of(slot.endWall(), slot.mouthEnd()));
+                    walls[s] = new int[] {at, at + 1, at + 1, at + 2, 0};
+                    continue;
+                }
                 int at = out.size();
                 out.add(slot.p().copy());
                 out.add(slot.t().copy());
                 out.add(slot.p().copy());
                 forced.addAll(List.of(slot.mouthStart(), slot.endWall(), slot.mouthEnd()));
-                walls[s] = new int[] {at, at + 1, at + 1, at + 2};
+                walls[s] = new int[] {at, at + 1, at + 1, at + 2, 1};
             }
         }
         int[] f = forced.stream().mapToInt(Integer::intValue).toArray();

@@ -97,6 +97,19 @@ class SlotClosureTest {
         }
     }
 
+    /**
+     * NLS 416819820: a's 68 m notch runs east into the block far beyond b's, a V whose tip b0 lies by a 1.8 m tooth
+     * at the foot of a's lower wall (the tooth crosses b's side out of the V). A spike from the middle of the V's side
+     * left 12 m of b's ring growing from nothing and folded at a probe, so the notch shortened along its length, 7.82 ×
+     * 0.01 × Hausdorff(a, b) per step at g = 0.99; started at the V's tip (a corner of b), each side of the V keeps
+     * a's wall beside it and the notch closes across its width, 1.91.
+     */
+    @Test
+    void aNotchWhoseMouthIsBsVClosesFromTheVsTip() {
+        NlsPairs.Pair p = NlsPairs.byId("416819820");
+        assertThat(worstStepRatio(p.detailed(), p.generalized())).isLessThan(2);
+    }
+
     /** NLS -2056195325: a 6 m slot in the west wall of a small building (3.49 before, 1.00 now). */
     @Test
     void aSmallRealSlotClosesAcrossItsWidth() {

@@ -230,13 +230,13 @@ class TafbmRealDataTest {
     private static final double SPACING = 1.0;
 
     /**
-     * The largest jump measured on the NLS set, as a multiple of 0.01 × Hausdorff(a, b): 7.82 on 416819820 at g = 0.99
-     * (a 68 m notch that b fills whose spiked plan folds at a tooth by its mouth, so it is shortened along its length;
-     * see TafbmMorpher's known limits), then 4.09 on 416820296; issue 12 asks for 3. Slots closed across their width
-     * (SlotSpike): 416821371 7.87 to 1.77, 416819422 5.30 to 1.39, 416821340 5.86 to 1.15, 416821422 4.99 to 2.48,
-     * -2056195325 3.49 to 1.00.
+     * The largest jump measured on the NLS set, as a multiple of 0.01 × Hausdorff(a, b): 4.09 on 416820296 at g = 0.99
+     * (a notch that bends on its way in, so no straight spike runs inside it and it is shortened along its length;
+     * see TafbmMorpher's known limits), then 3.71 on 416821229; issue 12 asks for 3. Slots closed across their width
+     * (SlotSpike): 416821371 7.87 to 1.77, 416819820 7.82 to 1.91, 416819422 5.30 to 1.39, 416821340 5.86 to 1.15,
+     * 416821422 4.99 to 2.48, -2056195325 3.49 to 1.00.
      */
-    static final double MAX_JUMP_RATIO = 7.82;
+    static final double MAX_JUMP_RATIO = 4.09;
 
     /**
      * No fallbacks on the real set. The four courtyards open in a and closed in b are joined to the shell by a slit
