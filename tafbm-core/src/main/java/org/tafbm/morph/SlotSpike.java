@@ -31,17 +31,19 @@ import org.tafbm.construction.RingPlan;
  * <p>Only slots of material that b has and a has not are closed so: a's protrusions that b cuts off would become
  * zero-width needles sticking out of b near g = 0. A slot is found in a part of that difference, either as a part
  * bounded by one run of a's vertices off b's ring and a mouth on one side of b, the end wall the side deepest from
- * the mouth's middle P, or (holes: a courtyard's arm runs on into the rest of its part) from its end wall: a
+ * the mouth's middle P, or (a courtyard's arm, a notch, that runs on into the rest of its part) from its end wall: a
  * side between two walls that run back from it in opposite directions (within {@link #WALLS}, through jogs shorter
  * than a quarter of the end wall) until b's ring crosses the centre line at P, the centre line turned by up to
- * {@link #WALLS} to keep farthest from a's walls (through the narrowest place of walls that jog). Either way its
- * length |PT| must exceed {@value #ASPECT} × its width (area / length, or twice the walls' largest distance from
- * the centre line), its mouth must be narrower than its length / {@value #MOUTH} (so a sliver along a whole side of
- * b is no slot), PT must run inside it, and P must lie inside a side of b, except where b's mouth bends at one
- * corner of b off a's ring (b's notch a V): there P is that corner (a cut that keeps it), matched to the slot's
- * first vertex of a off b's ring, so each side of the V keeps the wall of a beside it instead of growing from
- * nothing. The caller keeps the spiked plan only when it is simple at the plan-time probes and {@link #steadier}
- * than the plain one; rings of more than {@value #MAX_VERTICES} vertices are not searched. Stateless.
+ * {@link #WALLS} to keep farthest from a's walls (through the narrowest place of walls that jog); a shell's notch so
+ * found has walls within {@value #STRAIGHT}° of its centre line and that line square to b's side at P (so its walls
+ * turn as b's sides do and keep their right angles). Either way its length |PT| must exceed {@value #ASPECT} × its
+ * width (area / length, or twice the walls' largest distance from the centre line), its mouth must be narrower
+ * than its length / {@value #MOUTH} (so a sliver along a whole side of b is no slot), PT must run inside it, and P
+ * must lie inside a side of b, except where b's mouth bends at one corner of b off a's ring (b's notch a V):
+ * there P is that corner (a cut that keeps it), matched to the slot's first vertex of a off b's ring, so each side
+ * of the V keeps the wall of a beside it instead of growing from nothing. The caller keeps the spiked plan only
+ * when it is simple at the plan-time probes and {@link #steadier} than the plain one; rings of more than
+ * {@value #MAX_VERTICES} vertices are not searched. Stateless.
  */
 final class SlotSpike {
     /**
@@ -147,8 +149,8 @@ final class SlotSpike {
                 // a slot's length is at most the diagonal and its area below length² / ASPECT: a cheap first test
                 if (c instanceof Polygon part && part.getArea() > 0 && diagonal * diagonal > ASPECT * part.getArea()) {
                     Slot s = slot(f, part, a, b, ringB, offB, tol);
-                    if (s == null && holes) {
-                        s = byEndWall(f, part, a, b, offB, tol);
+                    if (s == null) {
+                        s = byEndWall(f, part, a, b, offB, tol, holes ? WALLS : STRAIGHT);
                     }
                     if (s != null) {
                         slots.add(s);
@@ -264,7 +266,7 @@ final class SlotSpike {
      * (the part that b cuts off is the slot, though the rest of the part may run on along a's other sides).
      */
     private static Slot byEndWall(GeometryFactory f, Polygon part, Coordinate[] a, Coordinate[] b, boolean[] offB,
-            double tol) {
+            double tol, double walls) {
         int n = a.length;
         Slot best = null;
         double bestLength = 0;
@@ -282,13 +284,13 @@ final class SlotSpike {
             Coordinate next = a[(k + 2) % n];
             double[] in = unit(prev, a[k]);
             double[] out = unit(a[k1], next);
-            if (in[0] * -out[0] + in[1] * -out[1] < Math.cos(Math.toRadians(WALLS))) {
+            if (in[0] * -out[0] + in[1] * -out[1] < Math.cos(Math.toRadians(walls))) {
                 continue; // the walls beside the end wall are not opposite
             }
             double[] u = unit(new Coordinate(0, 0), new Coordinate(out[0] - in[0], out[1] - in[1]));
             covering = covering != null ? covering : part.buffer(tol);
             toA = toA != null ? toA : new IndexedFacetDistance(f.createLinearRing(closed(a)));
-            Slot c = widest(f, a, b, k, u, tol, covering, toA);
+            Slot c = widest(f, a, b, k, u, tol, covering, toA, walls);
             if (c != null && c.p().distance(c.t()) > bestLength) {
                 best = c;
                 bestLength = c.p().distance(c.t());
@@ -303,17 +305,20 @@ final class SlotSpike {
      * a's ring (down the middle of a slot whose walls jog, through its narrowest place); or null.
      */
     private static Slot widest(GeometryFactory f, Coordinate[] a, Coordinate[] b, int k, double[] u, double tol,
-            Geometry covering, IndexedFacetDistance toA) {
-        Slot straight = along(a, b, k, u, tol);
+            Geometry covering, IndexedFacetDistance toA, double walls) {
+        Slot straight = along(a, b, k, u, tol, walls);
         if (straight != null && covering.covers(f.createLineString(new Coordinate[] {straight.p(), straight.t()}))) {
             return straight; // along the walls' own direction: they keep it (and their right angles)
+        }
+        if (walls < WALLS) {
+            return null; // a notch's spike runs along its walls only, so that they keep their right angles
         }
         Slot best = null;
         double clearance = -1;
         for (int deg = (int) -WALLS; deg <= WALLS; deg++) {
             double r = Math.toRadians(deg);
             double[] v = {u[0] * Math.cos(r) - u[1] * Math.sin(r), u[0] * Math.sin(r) + u[1] * Math.cos(r)};
-            Slot c = along(a, b, k, v, tol);
+            Slot c = along(a, b, k, v, tol, walls);
             if (c == null || !covering.covers(f.createLineString(new Coordinate[] {c.p(), c.t()}))) {
                 continue;
             }
@@ -335,7 +340,7 @@ final class SlotSpike {
      * The slot with end wall k of a and centre line from its middle along u, or null: the ray meets b's ring inside a
      * side, the walls reach it and it is longer than {@value #ASPECT} widths (not yet checked to run inside the part).
      */
-    private static Slot along(Coordinate[] a, Coordinate[] b, int k, double[] u, double tol) {
+    private static Slot along(Coordinate[] a, Coordinate[] b, int k, double[] u, double tol, double walls) {
         int k1 = (k + 1) % a.length;
         Coordinate t = mid(a[k], a[k1]);
         double[] hit = {Double.POSITIVE_INFINITY, -1};
@@ -346,18 +351,33 @@ final class SlotSpike {
         int side = (int) hit[1];
         Coordinate p = new Coordinate(t.x + hit[0] * u[0], t.y + hit[0] * u[1]);
         double jog = a[k].distance(a[k1]) / 4;
-        int left = wallEnd(a, k, -1, t, u, hit[0], jog);
-        int right = wallEnd(a, k1, 1, t, u, hit[0], jog);
+        int left = wallEnd(a, k, -1, t, u, hit[0], jog, walls);
+        int right = wallEnd(a, k1, 1, t, u, hit[0], jog, walls);
         double width = 2 * Math.max(halfWidth(a, left, k, t, u, hit[0]), halfWidth(a, k1, right, t, u, hit[0]));
         if (left < 0 || right < 0 || left == right || !(hit[0] > ASPECT * width)
-                || p.distance(b[side]) <= tol || p.distance(b[(side + 1) % b.length]) <= tol) {
+                || p.distance(b[side]) <= tol || p.distance(b[(side + 1) % b.length]) <= tol
+                || walls < WALLS && !square(u, unit(b[side], b[(side + 1) % b.length]))) {
             return null;
         }
         return new Slot(side, p, t, left, k, right);
     }
 
+    /**
+     * Whether the centre line u meets b's side (direction d) square, within {@link #STRAIGHT}: a's walls along it
+     * then turn with b's other sides (b turned as a whole keeps them at right angles to their neighbours).
+     */
+    private static boolean square(double[] u, double[] d) {
+        return Math.abs(u[0] * d[0] + u[1] * d[1]) <= Math.sin(Math.toRadians(STRAIGHT));
+    }
+
     /** How far the walls of a slot may turn from opposite (degrees): δ's default. */
     static final double WALLS = TafbmOptions.DEFAULT_ANGLE_TOLERANCE;
+
+    /**
+     * How far the walls of a shell's slot found from its end wall may turn from its centre line (degrees): its
+     * spike runs along them, so that they keep their directions and right angles next to b's unchanged sides.
+     */
+    static final double STRAIGHT = 0.5;
 
     /**
      * From vertex {@code from} along a (step −1 back, +1 on), where the wall ends: the first vertex whose place along
@@ -365,10 +385,10 @@ final class SlotSpike {
      * along the centre line within {@link #WALLS} nor a jog shorter than {@code jog}); −1 when it turns back first.
      */
     private static int wallEnd(Coordinate[] a, int from, int step, Coordinate t, double[] u, double mouth,
-            double jog) {
+            double jog, double walls) {
         int n = a.length;
         int i = from;
-        double cos = Math.cos(Math.toRadians(WALLS));
+        double cos = Math.cos(Math.toRadians(walls));
         for (int s = 0; s < n / 2; s++) {
             int j = ((i + step) % n + n) % n;
             double along = (a[j].x - t.x) * u[0] + (a[j].y - t.y) * u[1];

@@ -100,14 +100,28 @@ class SlotClosureTest {
     /**
      * NLS 416819820: a's 68 m notch runs east into the block far beyond b's, a V whose tip b0 lies by a 1.8 m tooth
      * at the foot of a's lower wall (the tooth crosses b's side out of the V). A spike from the middle of the V's side
-     * left 12 m of b's ring growing from nothing and folded at a probe, so the notch shortened along its length, 7.82 ×
-     * 0.01 × Hausdorff(a, b) per step at g = 0.99; started at the V's tip (a corner of b), each side of the V keeps
-     * a's wall beside it and the notch closes across its width, 1.91.
+     * left 12 m of b's ring growing from nothing and folded at a probe, so the notch shortened along its length,
+     * 7.82 × 0.01 × Hausdorff(a, b) per step at g = 0.99; started at the V's tip (a corner of b), each side of the
+     * V keeps a's wall beside it and the notch closes across its width, 1.91.
      */
     @Test
     void aNotchWhoseMouthIsBsVClosesFromTheVsTip() {
         NlsPairs.Pair p = NlsPairs.byId("416819820");
         assertThat(worstStepRatio(p.detailed(), p.generalized())).isLessThan(2);
+    }
+
+    /**
+     * NLS 417596872 and 744728091: a 17 m and a 15 m notch that b fills, in parts of b − a that run on along a's
+     * other sides (a sliver beside the mouth), so they are found from their end walls, as a courtyard's arm is; the
+     * spike runs along the walls and square to b's side. 2.45 → 1.76 and 2.03 → 1.04 (shortened along their length
+     * before).
+     */
+    @Test
+    void aNotchInALargerPartOfBMinusAIsFoundFromItsEndWall() {
+        NlsPairs.Pair p = NlsPairs.byId("417596872");
+        assertThat(worstStepRatio(p.detailed(), p.generalized())).isLessThan(2);
+        NlsPairs.Pair q = NlsPairs.byId("744728091");
+        assertThat(worstStepRatio(q.detailed(), q.generalized())).isLessThan(1.5);
     }
 
     /** NLS -2056195325: a 6 m slot in the west wall of a small building (3.49 before, 1.00 now). */
