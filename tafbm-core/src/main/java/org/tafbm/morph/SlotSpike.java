@@ -35,15 +35,15 @@ import org.tafbm.construction.RingPlan;
  * side between two walls that run back from it in opposite directions (within {@link #WALLS}, through jogs shorter
  * than a quarter of the end wall) until b's ring crosses the centre line at P, the centre line turned by up to
  * {@link #WALLS} to keep farthest from a's walls (through the narrowest place of walls that jog); a shell's notch so
- * found has walls within {@value #STRAIGHT}° of its centre line and that line square to b's side at P (so its walls
- * turn as b's sides do and keep their right angles). Either way its length |PT| must exceed {@value #ASPECT} × its
- * width (area / length, or twice the walls' largest distance from the centre line), its mouth must be narrower
- * than its length / {@value #MOUTH} (so a sliver along a whole side of b is no slot), PT must run inside it, and P
- * must lie inside a side of b, except where b's mouth bends at one corner of b off a's ring (b's notch a V):
- * there P is that corner (a cut that keeps it), matched to the slot's first vertex of a off b's ring, so each side
- * of the V keeps the wall of a beside it instead of growing from nothing. The caller keeps the spiked plan only
- * when it is simple at the plan-time probes and {@link #steadier} than the plain one; rings of more than
- * {@value #MAX_VERTICES} vertices are not searched. Stateless.
+ * found has walls within {@value #STRAIGHT}° of its centre line and that line within {@value #SQUARE}° of square to
+ * b's side at P (so its walls turn as b's sides do and keep their right angles). Either way its length |PT| must
+ * exceed {@value #ASPECT} × its width (area / length, or twice the walls' largest distance from the centre line),
+ * its mouth must be narrower than its length / {@value #MOUTH} (so a sliver along a whole side of b is no slot),
+ * PT must run inside it, and P must lie inside a side of b, except where b's mouth bends at one corner of b off a's
+ * ring (b's notch a V): there P is that corner (a cut that keeps it), matched to the slot's first vertex of a off b's
+ * ring, so each side of the V keeps the wall of a beside it instead of growing from nothing. The caller keeps the
+ * spiked plan only when it is simple at the plan-time probes and {@link #steadier} than the plain one; rings of more
+ * than {@value #MAX_VERTICES} vertices are not searched. Stateless.
  */
 final class SlotSpike {
     /**
@@ -363,11 +363,11 @@ final class SlotSpike {
     }
 
     /**
-     * Whether the centre line u meets b's side (direction d) square, within {@link #STRAIGHT}: a's walls along it
+     * Whether the centre line u meets b's side (direction d) square, within {@link #SQUARE}: a's walls along it
      * then turn with b's other sides (b turned as a whole keeps them at right angles to their neighbours).
      */
     private static boolean square(double[] u, double[] d) {
-        return Math.abs(u[0] * d[0] + u[1] * d[1]) <= Math.sin(Math.toRadians(STRAIGHT));
+        return Math.abs(u[0] * d[0] + u[1] * d[1]) <= Math.sin(Math.toRadians(SQUARE));
     }
 
     /** How far the walls of a slot may turn from opposite (degrees): δ's default. */
@@ -377,7 +377,14 @@ final class SlotSpike {
      * How far the walls of a shell's slot found from its end wall may turn from its centre line (degrees): its
      * spike runs along them, so that they keep their directions and right angles next to b's unchanged sides.
      */
-    static final double STRAIGHT = 0.5;
+    static final double STRAIGHT = 3;
+
+    /**
+     * How far from square to b's side a shell's slot found from its end wall may leave it (degrees): as far as b
+     * turned from a leaves their right angles at the same corners (more, and the walls keep a's direction while b's
+     * sides beside them turn).
+     */
+    static final double SQUARE = 0.5;
 
     /**
      * From vertex {@code from} along a (step −1 back, +1 on), where the wall ends: the first vertex whose place along

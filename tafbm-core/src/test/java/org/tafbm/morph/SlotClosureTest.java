@@ -122,6 +122,9 @@ class SlotClosureTest {
         assertThat(worstStepRatio(p.detailed(), p.generalized())).isLessThan(2);
         NlsPairs.Pair q = NlsPairs.byId("744728091");
         assertThat(worstStepRatio(q.detailed(), q.generalized())).isLessThan(1.5);
+        // walls up to 3° from the centre line: 1.79 -> 1.01
+        NlsPairs.Pair r = NlsPairs.byId("417554605");
+        assertThat(worstStepRatio(r.detailed(), r.generalized())).isLessThan(1.5);
     }
 
     /** NLS -2056195325: a 6 m slot in the west wall of a small building (3.49 before, 1.00 now). */
