@@ -410,8 +410,7 @@ final class SlotSpike {
         IndexedFacetDistance toA = null;
         for (int k = 0; k < n; k++) {
             int k1 = (k + 1) % n;
-            if (!offB[k] || !offB[k1] || !near.contains(a[k]) || !near.contains(a[k1])
-                    || part.distance(f.createPoint(mid(a[k], a[k1]))) > tol) {
+            if (!offB[k] || !offB[k1] || !near.contains(a[k]) || !near.contains(a[k1])) {
                 continue;
             }
             Coordinate prev = a[(k - 1 + n) % n];
@@ -419,7 +418,10 @@ final class SlotSpike {
             double[] in = unit(prev, a[k]);
             double[] out = unit(a[k1], next);
             if (in[0] * -out[0] + in[1] * -out[1] < Math.cos(Math.toRadians(walls))) {
-                continue; // the walls beside the end wall are not opposite
+                continue; // the walls beside the end wall are not opposite (tested before the distance: cheaper)
+            }
+            if (part.distance(f.createPoint(mid(a[k], a[k1]))) > tol) {
+                continue;
             }
             double[] u = unit(new Coordinate(0, 0), new Coordinate(out[0] - in[0], out[1] - in[1]));
             covering = covering != null ? covering : part.buffer(tol);
