@@ -233,7 +233,7 @@ class TafbmRealDataTest {
      * The largest jump measured on the NLS set, as a multiple of 0.01 × Hausdorff(a, b): 4.09 on 416820296 at g = 0.99
      * (a notch that bends on its way in, so no straight spike runs inside it and it is shortened along its length;
      * see TafbmMorpher's known limits), then 3.71 on 416821229; issue 12 asks for 3. Slots closed across their width
-     * (SlotSpike): 416821371 7.87 to 1.77, 416819820 7.82 to 1.91, 416819422 5.30 to 1.39, 416821340 5.86 to 1.15,
+     * (SlotSpike): 416821371 7.87 to 1.77, 416819820 7.82 to 1.91, 416819422 5.30 to 1.12, 416821340 5.86 to 1.15,
      * 416821422 4.99 to 2.48, -2056195325 3.49 to 1.00.
      */
     static final double MAX_JUMP_RATIO = 4.09;
