@@ -87,7 +87,7 @@ final class SlotSpike {
      * length makes its length / 100, and closed across its width its half-width / 100. A spike that makes some other
      * part of the ring jump is not kept.
      */
-    static boolean steadier(RingPlan spiked, RingPlan plain, GeometryFactory f) {
+    static boolean steadier(RingPlan spiked, RingPlan plain) {
         Coordinate[][] rs = rings(spiked);
         Coordinate[][] rp = rings(plain);
         if (rs == null) {
@@ -96,9 +96,9 @@ final class SlotSpike {
         if (rp == null) {
             return true;
         }
-        double plainStep = largestStep(rp, f, Double.POSITIVE_INFINITY);
+        double plainStep = largestStep(rp, Double.POSITIVE_INFINITY);
         // the spiked plan's steps are measured only until one reaches the plain plan's largest
-        return largestStep(rs, f, plainStep) < plainStep;
+        return largestStep(rs, plainStep) < plainStep;
     }
 
     /** The plan's rings at g = 1/100 … 99/100, or null where it has none. */
@@ -124,7 +124,7 @@ final class SlotSpike {
      * measuring every step, with a fraction of the distance computations. It stops as well at the first step of
      * at least {@code enough} (then that step, not necessarily the largest, is returned).
      */
-    private static double largestStep(Coordinate[][] rings, GeometryFactory f, double enough) {
+    private static double largestStep(Coordinate[][] rings, double enough) {
         int steps = rings.length - 1;
         double[] bound = new double[steps];
         Integer[] order = new Integer[steps];
@@ -280,11 +280,11 @@ final class SlotSpike {
      * shell), outside b (a's hole).
      */
     private static boolean anyPocket(Polygon pb, Coordinate[] a, boolean[] offB, boolean holes) {
+        if (!holes && !anyReflexOffB(a, offB)) {
+            return false; // before the point locator is built: most shells end here
+        }
         org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator in =
                 new org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator(pb);
-        if (!holes && !anyReflexOffB(a, offB)) {
-            return false;
-        }
         boolean previous = false;
         boolean first = false;
         for (int i = 0; i < a.length; i++) {

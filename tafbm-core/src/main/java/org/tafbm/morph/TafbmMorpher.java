@@ -183,10 +183,12 @@ public final class TafbmMorpher implements MorphStrategy {
             double radius, Coordinate anchor, Coordinate centre, Coordinate shift, GeometryFactory f) {
         RingPlan plan = ringPlan(shellA, spikes.ring(), spikes.forced(), radius, options.angleTolerance(), anchor,
                 centre, shift);
+        if (!ValidityRepair.probesValid(plan, f)) {
+            return null; // no plain plan needed to say so
+        }
         RingPlan plain = ringPlan(shellA, shellB, null, radius, options.angleTolerance(), anchor, centre, shift);
-        return ValidityRepair.probesValid(plan, f) && SlotSpike.steadier(plan, plain, f)
-                ? new ValidityRepair.ShellMatch(plan, radius,
-                options.angleTolerance(), shift) : null;
+        return SlotSpike.steadier(plan, plain) ? new ValidityRepair.ShellMatch(plan, radius, options.angleTolerance(),
+                shift) : null;
     }
 
     /** A ring's open, counter-clockwise vertices without repeats or collinear vertices; three at least. */
@@ -227,7 +229,7 @@ public final class TafbmMorpher implements MorphStrategy {
             RingPlan spiked = spikes == null ? null : ringPlan(ca, spikes.ring(), spikes.forced(), radius,
                     options.angleTolerance(), null, centre, shift);
             boolean useSpikes = spiked != null && ValidityRepair.probesValid(spiked, f)
-                    && SlotSpike.steadier(spiked, plan, f);
+                    && SlotSpike.steadier(spiked, plan);
             matched.add(new TafbmPlan.MatchedHole(useSpikes ? spiked : plan, Rings.closed(ca, false),
                     Rings.closed(cb, false), useSpikes ? spikes.cuts(spiked) : new int[0][]));
         }
