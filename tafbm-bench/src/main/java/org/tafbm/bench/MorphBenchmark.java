@@ -1,5 +1,8 @@
 package org.tafbm.bench;
 
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
 import java.util.concurrent.TimeUnit;
 import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.CoordinateSequence;
@@ -25,6 +28,7 @@ import org.tafbm.morph.LinearMorpher;
 import org.tafbm.morph.MorphPlan;
 import org.tafbm.morph.MorphStrategy;
 import org.tafbm.morph.TafbmMorpher;
+import org.tafbm.morph.TafbmPlan;
 
 /**
  * Plan and evaluate costs on the bundled NLS Helsinki 1:50k pairs and the tiled scale series
@@ -42,6 +46,9 @@ import org.tafbm.morph.TafbmMorpher;
  *   <li>{@link #linearAt}: the linear vertex interpolation baseline's prepared plan at the same g.</li>
  *   <li>{@link #simplify}: JTS Douglas-Peucker on a with a 2 m tolerance (roughly 1:50k: 0.04 mm on paper),
  *       for scale: the usual on-the-fly generalization a renderer might do instead of morphing.</li>
+ *   <li>{@link #planKind} and {@link #atKind}: plan and at over the bundled pairs of one topology kind only
+ *       ({@link Kind}: plain, courtyard, gate, slot), for what a courtyard, a gate that shuts and a slot closed
+ *       across its width cost against a plain pair.</li>
  * </ul>
  *
  * <p>All data is deterministic (built in {@code @Setup(Level.Trial)}); results are returned to JMH so nothing
@@ -161,6 +168,65 @@ public class MorphBenchmark {
         }
     }
 
+    /**
+     * The bundled pairs of one topology kind, with their TAFBM plans: {@code plain} (no hole on either side, no
+     * gate, no slot), {@code courtyard} (holes, matched or on one side only, but no gate and no slot), {@code gate}
+     * (a courtyard whose gate shuts or opens between a and b), {@code slot} (a slot of a that b fills, closed across
+     * its width, and no gate). Input of {@link #planKind} and {@link #atKind}.
+     */
+    @State(Scope.Thread)
+    public static class Kind extends Cursor {
+        @Param({"plain", "courtyard", "gate", "slot"})
+        public String kind;
+
+        Polygon[] detailed;
+        Polygon[] generalized;
+        MorphPlan[] plans;
+
+        @Setup(Level.Trial)
+        public void setUp() {
+            List<Polygon> a = new ArrayList<>();
+            List<Polygon> b = new ArrayList<>();
+            List<MorphPlan> p = new ArrayList<>();
+            for (NlsPairs.Pair pair : NlsPairs.bundled()) {
+                TafbmPlan plan = new TafbmMorpher().plan(pair.detailed(), pair.generalized());
+                if (kindOf(pair.detailed(), pair.generalized(), plan).equals(kind)) {
+                    a.add(pair.detailed());
+                    b.add(pair.generalized());
+                    p.add(plan);
+                }
+            }
+            if (p.isEmpty()) {
+                throw new IllegalStateException("no bundled pair of kind " + kind);
+            }
+            detailed = a.toArray(new Polygon[0]);
+            generalized = b.toArray(new Polygon[0]);
+            plans = p.toArray(new MorphPlan[0]);
+        }
+    }
+
+    /** A pair's topology kind ({@link Kind}). */
+    static String kindOf(Polygon a, Polygon b, TafbmPlan plan) {
+        if (plan.closingGates() + plan.openingGates() > 0) {
+            return "gate";
+        }
+        if (plan.closedSlots() > 0) {
+            return "slot";
+        }
+        return a.getNumInteriorRing() + b.getNumInteriorRing() > 0 ? "courtyard" : "plain";
+    }
+
+    /** How many bundled pairs each kind has, for the report: "plain=…,courtyard=…,gate=…,slot=…". */
+    static String kindCounts() {
+        int[] n = new int[4];
+        List<String> kinds = List.of("plain", "courtyard", "gate", "slot");
+        for (NlsPairs.Pair pair : NlsPairs.bundled()) {
+            TafbmPlan plan = new TafbmMorpher().plan(pair.detailed(), pair.generalized());
+            n[kinds.indexOf(kindOf(pair.detailed(), pair.generalized(), plan))]++;
+        }
+        return String.format(Locale.ROOT, "plain=%d,courtyard=%d,gate=%d,slot=%d", n[0], n[1], n[2], n[3]);
+    }
+
     /** The linear vertex interpolation baseline. */
     static MorphStrategy baseline() {
         return new LinearMorpher();
@@ -176,6 +242,19 @@ public class MorphBenchmark {
     /** A prepared TAFBM plan at g. Score: ns per footprint. */
     @Benchmark
     public Polygon at(TafbmPlans s) {
+        return s.plans[s.nextItem(s.plans.length)].at(s.nextG());
+    }
+
+    /** The TAFBM plan of one bundled pair of one topology kind. Score: ns per pair. */
+    @Benchmark
+    public MorphPlan planKind(Kind s) {
+        int i = s.nextItem(s.detailed.length);
+        return new TafbmMorpher().plan(s.detailed[i], s.generalized[i]);
+    }
+
+    /** A prepared TAFBM plan of one topology kind at g. Score: ns per footprint. */
+    @Benchmark
+    public Polygon atKind(Kind s) {
         return s.plans[s.nextItem(s.plans.length)].at(s.nextG());
     }
 

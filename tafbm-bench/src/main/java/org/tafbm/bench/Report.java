@@ -292,6 +292,7 @@ public final class Report {
             line();
         }
         morphTables();
+        topologyKinds();
         scaleSeries();
         scaling();
         holeScaling();
@@ -597,6 +598,38 @@ public final class Report {
         line();
     }
 
+    /** Issue 12's topology changes: plan and at over the bundled pairs of one kind, against plain pairs. */
+    private void topologyKinds() {
+        if (paramValues(MORPH + "planKind", "kind").isEmpty() && paramValues(MORPH + "atKind", "kind").isEmpty()) {
+            return;
+        }
+        line("## What courtyards, gates and slots cost (MorphBenchmark.planKind, atKind)");
+        line();
+        line("`plan` and `at` over the bundled pairs of one topology kind only (`MorphBenchmark.Kind`; pairs per "
+                + "kind: " + MorphBenchmark.kindCounts().replace(",", ", ").replace("=", " ") + "): `plain` no hole, "
+                + "gate or slot; `courtyard` holes (matched, or on one side only) but no gate or slot; `gate` a "
+                + "courtyard whose gate shuts or opens between the scales (the ring joined to the hole by a slit, cut "
+                + "near the end where the courtyard is closed); `slot` a slot of a that b fills, closed across its "
+                + "width by a spike (issue 12). The cost of a topology change is the kind's row over `plain`'s.");
+        line();
+        line("| kind | plan, ns per pair | plan / plain | at, ns per footprint | at / plain | at, B allocated |");
+        line("|---|---:|---:|---:|---:|---:|");
+        Optional<Result> planPlain = find(MORPH + "planKind", "kind", "plain");
+        Optional<Result> atPlain = find(MORPH + "atKind", "kind", "plain");
+        for (String k : List.of("plain", "courtyard", "gate", "slot")) {
+            Optional<Result> plan = find(MORPH + "planKind", "kind", k);
+            Optional<Result> at = find(MORPH + "atKind", "kind", k);
+            line("| `" + k + "` | " + plan.map(r -> fmtV(Value.of(r))).orElse("") + " | "
+                    + kindRatio(plan, planPlain) + " | " + at.map(r -> fmtV(Value.of(r))).orElse("") + " | "
+                    + kindRatio(at, atPlain) + " | " + at.map(Report::alloc).orElse("") + " |");
+        }
+        line();
+    }
+
+    private static String kindRatio(Optional<Result> num, Optional<Result> den) {
+        return num.isPresent() && den.isPresent() ? fmtV(Value.of(num.get()).over(Value.of(den.get()))) : "";
+    }
+
     private void ratio(String label, String num, String den, String pairs) {
         Optional<Result> a = find(num, "pairs", pairs);
         Optional<Result> b = find(den, "pairs", pairs);
@@ -786,6 +819,10 @@ public final class Report {
         for (String b : List.of("plan", "match", "at")) {
             find(MAP + b).ifPresent(r -> mapRow("`" + MAP + b + "`", b.equals("at") ? "map feature" : "building",
                     Value.ns(r), r.median() * nsPer(r.unit()), alloc(r)));
+        }
+        for (String k : paramValues(MAP + "atKind", "relation")) {
+            find(MAP + "atKind", "relation", k).ifPresent(r -> mapRow("`" + MAP + "atKind` " + k, "map feature of "
+                    + "that relation", Value.ns(r), r.median() * nsPer(r.unit()), alloc(r)));
         }
         for (String b : List.of("mapPlainIteration", "mapMorphWarm")) {
             find(TRANSFORM + b).ifPresent(r -> {

@@ -168,6 +168,36 @@ class ReportTest {
     }
 
     @Test
+    void topologyKindsAreSetAgainstPlainPairs(@TempDir Path dir) throws Exception {
+        Path f = dir.resolve("r.json");
+        Files.writeString(f, "[" + String.join(",",
+                entry("MorphBenchmark.planKind", "\"kind\" : \"plain\"", 40000, 4000, "ns/op"),
+                entry("MorphBenchmark.planKind", "\"kind\" : \"slot\"", 400000, 40000, "ns/op"),
+                entry("MorphBenchmark.atKind", "\"kind\" : \"plain\"", 500, 25, "ns/op"),
+                entry("MorphBenchmark.atKind", "\"kind\" : \"slot\"", 1000, 50, "ns/op"),
+                entry("MapMorphBenchmark.atKind", "\"relation\" : \"n:1\"", 600, 60, "us/op")) + "]");
+        Path md = dir.resolve("BENCHMARKS.md");
+        Report.main(new String[] {"--out", md.toString(), f.toString()});
+        assertThat(Files.readString(md)).contains("## What courtyards, gates and slots cost")
+                .contains("| `plain` | 40,000 ± 4,000 | 1.00 ± 0.141 | 500 ± 25.0 | 1.00 ± 0.071 |")
+                // 10 × plain for the plan (10% and 10%), 2 × for at (5% and 5%); courtyard and gate not run
+                .contains("| `slot` | 400,000 ± 40,000 | 10.0 ± 1.41 | 1,000 ± 50.0 | 2.00 ± 0.141 |")
+                .contains("| `courtyard` |  |  |  |  |  |")
+                .contains("| `MapMorphBenchmark.atKind` n:1 | map feature of that relation | 600,000 ± 60,000 |");
+    }
+
+    @Test
+    void everyBundledPairHasOneTopologyKind() {
+        int total = 0;
+        for (String kv : MorphBenchmark.kindCounts().split(",")) {
+            int n = Integer.parseInt(kv.substring(kv.indexOf('=') + 1));
+            assertThat(n).as(kv).isPositive();
+            total += n;
+        }
+        assertThat(total).isEqualTo(574);
+    }
+
+    @Test
     void aRunWithoutTheWholeMapSaysSo(@TempDir Path dir) throws Exception {
         Path f = dir.resolve("r.json");
         Files.writeString(f, "[" + entry("MorphBenchmark.at", "\"pairs\" : \"1000\"", 2000, 100, "ns/op") + "]");

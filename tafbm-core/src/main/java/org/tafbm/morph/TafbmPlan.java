@@ -120,6 +120,21 @@ public final class TafbmPlan extends PairPlan {
         return gates;
     }
 
+    /**
+     * Slots of a that b fills closed across their width ({@link SlotSpike}): the spikes of the shell's ring and of
+     * the matched holes' rings, each cut away for g &lt; {@link #GATE}.
+     */
+    public int closedSlots() {
+        int slots = 0;
+        for (int[] c : closing) {
+            slots += c.length >= 7 && c[6] == 0 ? 1 : 0;
+        }
+        for (MatchedHole h : matchedHoles) {
+            slots += h.spikes().length;
+        }
+        return slots;
+    }
+
     /** Courtyards whose gate opens: holes of a that are notches in b; holes of the result for g &gt; 1 − GATE. */
     public int openingGates() {
         return opening.length;
