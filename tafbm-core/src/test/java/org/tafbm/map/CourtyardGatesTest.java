@@ -90,7 +90,7 @@ class CourtyardGatesTest {
     }
 
     /** What one sweep from g = 1 to g = 0 saw. */
-    private record Sweep(List<Double> gs, List<Geometry> shapes, FeaturePlan plan) {
+    record Sweep(List<Double> gs, List<Geometry> shapes, FeaturePlan plan) {
         /** The first g (going down from 1) at which the block's hole is enclosed by the result. */
         double enclosedFrom(Polygon hole) {
             for (int k = 0; k < gs.size(); k++) {
@@ -107,7 +107,12 @@ class CourtyardGatesTest {
      * ends exact, the open share of each of the block's holes never falling, the parts only joining, the yard
      * enclosed from some g on and then at every g.
      */
-    private static Sweep keepsItsCourtyard(String name, List<MapFeature> members, MapFeature block) {
+    static Sweep keepsItsCourtyard(String name, List<MapFeature> members, MapFeature block) {
+        return keepsItsCourtyard(name, members, block, STEP);
+    }
+
+    /** As above, at g = 1, 1 − step, …, 0. */
+    static Sweep keepsItsCourtyard(String name, List<MapFeature> members, MapFeature block, double step) {
         List<String> ids = members.stream().map(MapFeature::id).toList();
         MapRelation rel = new MapRelation(Relation.AGGREGATION, ids, List.of(block.id()));
         FeaturePlan plan = new MapMorpher().planFeature(rel, members, List.of(block));
@@ -120,8 +125,9 @@ class CourtyardGatesTest {
         double[] open = new double[b.getNumInteriorRing()];
         int parts = Integer.MAX_VALUE;
         boolean enclosed = false;
-        for (int k = (int) Math.round(1 / STEP); k >= 0; k--) {
-            double g = k * STEP;
+        long steps = Math.round(1 / step);
+        for (long k = steps; k >= 0; k--) {
+            double g = k == steps ? 1 : k * step;
             MorphedFeature m = plan.evaluate(g).orElseThrow();
             Geometry r = m.geometry();
             String at = name + " at g=" + g;
@@ -130,7 +136,7 @@ class CourtyardGatesTest {
             for (int h = 0; h < open.length; h++) {
                 Polygon hole = hole(b, h);
                 double share = OverlayNGRobust.overlay(hole, r, OverlayNG.DIFFERENCE).getArea() / hole.getArea();
-                if (k < Math.round(1 / STEP)) {
+                if (k < steps) {
                     assertThat(share).as(at + " open share of hole " + h).isGreaterThanOrEqualTo(open[h] - 1e-3);
                 }
                 open[h] = share;
@@ -182,7 +188,7 @@ class CourtyardGatesTest {
         return false;
     }
 
-    private static int holes(Geometry r) {
+    static int holes(Geometry r) {
         int n = 0;
         for (int i = 0; i < r.getNumGeometries(); i++) {
             n += ((Polygon) r.getGeometryN(i)).getNumInteriorRing();
@@ -191,7 +197,7 @@ class CourtyardGatesTest {
     }
 
     /** How often the hole count changes over the sweep. */
-    private static int holeCountChanges(Sweep s) {
+    static int holeCountChanges(Sweep s) {
         int changes = 0;
         for (int k = 1; k < s.shapes().size(); k++) {
             changes += holes(s.shapes().get(k)) != holes(s.shapes().get(k - 1)) ? 1 : 0;

@@ -68,6 +68,56 @@ class MapPropertiesTest {
         }
     }
 
+    /**
+     * Random courtyards with 2-4 gates: a yard of 12-30 × 10-25 m inside wings 6-14 m deep, each of 2-4 of its
+     * sides cut by one gate of 2-6 m (straight cuts, so the gate's walls are parallel) at a random place, the
+     * pieces the members; the block is their outline grown by 0.5-3 m with the yard, shrunk by 0-2 m, as its
+     * hole; turned anywhere and placed in EPSG:3067. Each keeps its courtyard (CourtyardGatesTest's sweep at
+     * g step 0.01: valid, ends exact, the hole's open share never falls, parts only join, the yard enclosed once
+     * and then at every g, MapEvaluation without a jump), the hole count changes once, and the members are as
+     * many parts as there are gates at g = 1.
+     */
+    @Property(tries = 40, seed = "20261221")
+    void courtyardsWithSeveralGatesKeepTheirCourtyard(@ForAll long seed) {
+        Random r = new Random(seed);
+        double w = 12 + r.nextDouble() * 18;
+        double h = 10 + r.nextDouble() * 15;
+        double depth = 6 + r.nextDouble() * 8;
+        Geometry ring = rect(-depth, -depth, w + depth, h + depth).difference(rect(0, 0, w, h));
+        List<Integer> sides = new ArrayList<>(List.of(0, 1, 2, 3));
+        java.util.Collections.shuffle(sides, r);
+        int gates = 2 + r.nextInt(3);
+        List<Geometry> cuts = new ArrayList<>();
+        for (int i = 0; i < gates; i++) {
+            int side = sides.get(i);
+            double length = side % 2 == 0 ? w : h;
+            double width = 2 + r.nextDouble() * 4;
+            double at = r.nextDouble() * (length - width);
+            cuts.add(switch (side) {
+                case 0 -> rect(at, -depth - 1, at + width, 1); // south
+                case 1 -> rect(w - 1, at, w + depth + 1, at + width); // east
+                case 2 -> rect(at, h - 1, at + width, h + depth + 1); // north
+                default -> rect(-depth - 1, at, 1, at + width); // west
+            });
+        }
+        Geometry pieces = ring.difference(OverlayNGRobust.union(F.buildGeometry(cuts)));
+        AffineTransformation place = AffineTransformation.rotationInstance(r.nextDouble() * Math.PI)
+                .translate(385_000 + r.nextDouble() * 1000, 6_672_000 + r.nextDouble() * 1000);
+        List<MapFeature> members = new ArrayList<>();
+        for (int i = 0; i < pieces.getNumGeometries(); i++) {
+            members.add(MapFeature.of("m" + i, place.transform(pieces.getGeometryN(i))));
+        }
+        double outside = 0.5 + r.nextDouble() * 2.5;
+        double inside = r.nextDouble() * 2;
+        Geometry block = place.transform(rect(-depth - outside, -depth - outside, w + depth + outside,
+                h + depth + outside).difference(rect(inside, inside, w - inside, h - inside)));
+        assertThat(members).hasSize(gates);
+        CourtyardGatesTest.Sweep s = CourtyardGatesTest.keepsItsCourtyard("seed " + seed, members,
+                MapFeature.of("B", block), 0.01);
+        assertThat(CourtyardGatesTest.holeCountChanges(s)).as("seed " + seed).isEqualTo(1);
+        assertThat(s.shapes().get(0).getNumGeometries()).isEqualTo(gates);
+    }
+
     private static Polygon rect(double x0, double y0, double x1, double y1) {
         return F.createPolygon(new Coordinate[] {new Coordinate(x0, y0), new Coordinate(x1, y0),
             new Coordinate(x1, y1), new Coordinate(x0, y1), new Coordinate(x0, y0)});
