@@ -32,6 +32,18 @@ import org.locationtech.jts.operation.valid.IsValidOp;
  * Overlay results are valid; each is still checked, and an invalid one (none on the bundled map) is replaced
  * by the nearer end and reported as {@code fallback:invalid-intermediate}.
  *
+ * <p>Courtyards with several gates (a yard between members, the gaps between them its gates, that the block
+ * closes with the yard as its hole): a point joins only inside B, so the block's hole is never entered and the
+ * share of it left open only rises (members standing in it recede); the members join gate by gate, narrowest
+ * first, and the yard is enclosed once, when the last gate closes (before g = 0 where the block reaches beyond
+ * the members elsewhere), and stays so (CourtyardGatesTest, and 40 random courtyards in MapPropertiesTest). Points
+ * join in order of their distance to U and leave in order of their distance to B, an order that knows nothing of
+ * topology: where a gap is narrower at its mouth than inside (a gate with pilasters at both ends, a notch the
+ * block fills), growth seals the mouth first and the space behind it is a hole until it has filled in; a piece of
+ * U ∖ B whose neck is farther from B than its end recedes for a while as an island. Both are continuous in area
+ * but change the hole or part count back and forth: on 23 of the bundled map's 66 groups (g step 0.01), the
+ * largest such hole 232 m² on 416819752's group at g = 0.63, the largest island 23 m².
+ *
  * <p>Cost per evaluation: two buffers and three overlays, O(n log n) in the group's vertices; the plan holds
  * the {@value #SAMPLES} + 1 samples of each parameter. Where nothing is gained (B ⊆ U) or nothing lost (U ⊆ B),
  * that side's radius is the same for every g in (0, 1): its buffer and overlay are made once at plan time and

@@ -34,7 +34,10 @@ import org.tafbm.morph.MorphPlan;
  *       (continuous through the topology change, exact, valid, right angles kept where both ends are parallel and
  *       rectilinear) and reported as {@code fallback:grow-clip}.</li>
  *   <li><b>n:1</b> and <b>1:n</b>: grow and clip between the union of one side and the other (see
- *       {@code GrowClipFeature}): the members grow together into their block, drawn as one feature.</li>
+ *       {@code GrowClipFeature}): the members grow together into their block, drawn as one feature. A courtyard
+ *       with several gates (buildings around a yard with gaps between them, generalized into one block with
+ *       the yard as its hole) is such a group: the gates close one after the other and the yard, never filled
+ *       in, becomes the block's hole once, when the last one closes.</li>
  *   <li><b>1:0 deletion</b> follows legibility: a building of ground area A is legible at 1:M while
  *       A ≥ a_min·M² ({@link MapOptions#minAreaMm2()}), so it goes at L = √(A / a_min) when
  *       2 T_a ≤ L &lt; T_b; those already illegible near T_a (L &lt; 2 T_a) are spread over (T_a, 2 T_a)
@@ -61,7 +64,11 @@ import org.tafbm.morph.MorphPlan;
  * The map morph adds no overlap between features where the two end maps have none, except that growing n:1
  * members, collapsing buildings' squares and 1:1 morphs can reach into a neighbour that the other end map does
  * not have there (measured on the bundled map by the tests). Coordinates must be metric (metres): the legibility
- * and marker sizes are in metres on the ground.
+ * and marker sizes are in metres on the ground. A footprint stored as a MultiPolygon of several parts (a courtyard
+ * with two gates drawn as one feature) is refused by the pair morph ({@code multipart-detailed}): as a 1:1
+ * relation it is drawn by the swap fallback and reported; given as its parts it is an n:1 group and morphs. In an
+ * n:1 group, a gap narrower at its mouth than inside is sealed at the mouth first and is a hole until it has
+ * filled in, so the hole count can change back and forth (see {@code GrowClipFeature}).
  */
 public final class MapMorpher {
     /** Multiple of T_a below which buildings already illegible at T_a are spread out, smallest first. */
