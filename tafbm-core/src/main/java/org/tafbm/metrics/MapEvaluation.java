@@ -159,7 +159,10 @@ public final class MapEvaluation {
         return jumps;
     }
 
-    /** The largest feature step relative to Δg × its ends' difference (see the class doc). */
+    /**
+     * The largest feature step relative to Δg × its ends' difference (see the class doc), over the features whose
+     * ends differ by more than {@link #END_TOLERANCE}.
+     */
     public double maxStep() {
         return maxStep;
     }
@@ -322,7 +325,9 @@ public final class MapEvaluation {
                         // a jump: beyond a quarter of the ends' distance plus a centimetre-scale slack per step
                         // (n:1: beyond 5 x the even rate of area change plus 1 m²), the contract's rule
                         jumps += (area ? d > 5 * dg * ends + 1 : d > 0.25 * ends + dg + 0.05) ? 1 : 0;
-                        if (rel > maxStep) {
+                        // ends closer than the end tolerance (the same building at both scales) are not ranked:
+                        // a rounding-size step over a distance of nothing is no jump (it was "655 x" on the map)
+                        if (ends > END_TOLERANCE && rel > maxStep) {
                             maxStep = rel;
                             maxStepFeature = r.relation().code() + " " + r.detailedKey() + "/" + r.generalizedKey();
                         }

@@ -84,6 +84,17 @@ class MapMorpherRealDataTest {
         assertThat(report.steps()).isEqualTo((558 + 66) * 20);
     }
 
+    /**
+     * The largest feature step is ranked over features whose ends differ: 417449182 is the same building at both
+     * scales (ends 6e-11 m apart), and a rounding-size step over that was reported as the map's largest, 655 x.
+     * Measured 22.1 x: 416821371's slot crack, cut away below g = 1/256.
+     */
+    @Test
+    void theLargestStepIsOfAFeatureThatChanges() {
+        assertThat(report.maxStepFeature()).doesNotContain("417449182");
+        assertThat(report.maxStep()).isLessThan(25);
+    }
+
     @Test
     void drawnAreaChangesEvenly() {
         // no step changes the drawn map by more than 3 x the even rate (measured at most 1.23 x)
