@@ -285,7 +285,7 @@ public final class RingPlan {
         }
         double[] subsetRotation = new double[nb];
         double ringRotation = rotations(m, len, alpha, beta, subsetRotation);
-        Sides sides = new Sides();
+        Sides sides = new Sides(na + nb); // every side of a, and at most one inserted b side per subset
         int[] planIndexOfA = new int[na];
         for (int j = 0; j < nb; j++) {
             if (homogeneousLength(m, len, j) > 0) {
@@ -750,18 +750,30 @@ public final class RingPlan {
 
     /** Growable parallel arrays of the plan's sides (no boxing: plans are made per feature). */
     private static final class Sides {
-        double[] dirAx = new double[16];
-        double[] dirAy = new double[16];
-        double[] dirBx = new double[16];
-        double[] dirBy = new double[16];
-        double[] p = new double[16];
-        double[] q = new double[16];
-        int[] source = new int[16];
-        int[] subset = new int[16];
+        double[] dirAx;
+        double[] dirAy;
+        double[] dirBx;
+        double[] dirBy;
+        double[] p;
+        double[] q;
+        int[] source;
+        int[] subset;
         int size;
         int homogeneous;
         private int nextSource;
         private int nextSubset;
+
+        /** Room for this many sides (it grows beyond them). */
+        Sides(int capacity) {
+            dirAx = new double[capacity];
+            dirAy = new double[capacity];
+            dirBx = new double[capacity];
+            dirBy = new double[capacity];
+            p = new double[capacity];
+            q = new double[capacity];
+            source = new int[capacity];
+            subset = new int[capacity];
+        }
 
         /** Where the next side added comes from: a's side (−1 for an inserted b side) and its subset. */
         void from(int sourceSide, int subsetIndex) {

@@ -31,7 +31,7 @@ public final class Rings {
                 Coordinate p = pts.get((i - 1 + pts.size()) % pts.size());
                 Coordinate q = pts.get(i);
                 Coordinate r = pts.get((i + 1) % pts.size());
-                if (Math.abs(turn(p, q, r)) < COLLINEAR_TURN) {
+                if (nearlyStraight(p, q, r) && Math.abs(turn(p, q, r)) < COLLINEAR_TURN) {
                     pts.remove(i);
                     i--;
                     changed = true;
@@ -92,6 +92,19 @@ public final class Rings {
             s += (p.x - x0) * (q.y - y0) - (q.x - x0) * (p.y - y0);
         }
         return s / 2;
+    }
+
+    /**
+     * False when the turn at q is surely not below {@link #COLLINEAR_TURN}: |cross| &gt; 1e-6 |dot| makes |atan2| at
+     * least atan(1e-6), a thousand times more (and π/2 or more when dot ≤ 0), so only the other vertices need
+     * {@link #turn}'s atan2; the same products as turn's, so the decision is the same.
+     */
+    private static boolean nearlyStraight(Coordinate p, Coordinate q, Coordinate r) {
+        double ux = q.x - p.x;
+        double uy = q.y - p.y;
+        double vx = r.x - q.x;
+        double vy = r.y - q.y;
+        return !(Math.abs(ux * vy - uy * vx) > 1e-6 * Math.abs(ux * vx + uy * vy));
     }
 
     /** Turn at q going p → q → r, in (−π, π], positive counter-clockwise. */

@@ -479,6 +479,12 @@ public final class SideMatcher {
      */
     private static boolean[] keepRun(double[] t, double[] dist, int j0) {
         int m = t.length;
+        boolean[] keep = new boolean[m];
+        if (strictlyIncreasing(t)) {
+            // the usual case: no split point shared, and the run is all of them (what the search below finds)
+            Arrays.fill(keep, true);
+            return keep;
+        }
         java.util.Map<Double, Integer> closest = new java.util.HashMap<>();
         closest.put(0.0, 0);
         for (int jj = 1; jj < m; jj++) {
@@ -498,12 +504,20 @@ public final class SideMatcher {
             ct[k] = t[candidates[k]];
         }
         boolean[] run = longestIncreasing(ct);
-        boolean[] keep = new boolean[m];
         for (int k = 0; k < candidates.length; k++) {
             keep[candidates[k]] = run[k];
         }
         keep[0] = true;
         return keep;
+    }
+
+    private static boolean strictlyIncreasing(double[] t) {
+        for (int i = 1; i < t.length; i++) {
+            if (!(t[i] > t[i - 1])) {
+                return false;
+            }
+        }
+        return true;
     }
 
     /**
