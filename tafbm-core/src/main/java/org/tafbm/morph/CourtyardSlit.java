@@ -269,6 +269,9 @@ final class CourtyardSlit {
     private static boolean meets(Coordinate a, Coordinate b, Coordinate p, Coordinate q) {
         int o1 = Orientation.index(a, b, p);
         int o2 = Orientation.index(a, b, q);
+        if (o1 * o2 > 0) {
+            return false; // pq strictly on one side of ab's line: no point of pq on ab (the tests below all fail)
+        }
         int o3 = Orientation.index(p, q, a);
         int o4 = Orientation.index(p, q, b);
         return o1 * o2 < 0 && o3 * o4 < 0 || o1 == 0 && within(a, b, p) || o2 == 0 && within(a, b, q)
