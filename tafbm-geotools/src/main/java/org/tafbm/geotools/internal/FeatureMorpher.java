@@ -106,7 +106,8 @@ public final class FeatureMorpher {
         }
         TafbmOptions o = settings.options();
         // everything a plan depends on besides the two geometries: the strategy, all its options, the frame
-        this.context = strategies.apply(o).name() + "|" + o + "|" + frames.id();
+        // interned: every request's keys share one instance, so a hit's context comparison is a reference test
+        this.context = (strategies.apply(o).name() + "|" + o + "|" + frames.id()).intern();
     }
 
     private String checkAttribute(String name, String param) {

@@ -5,16 +5,22 @@ import java.util.Collection;
 import java.util.List;
 import java.util.NoSuchElementException;
 import org.geotools.api.feature.FeatureVisitor;
+import org.geotools.api.feature.FeatureFactory;
 import org.geotools.api.feature.simple.SimpleFeature;
+import org.geotools.api.feature.simple.SimpleFeatureType;
+import org.geotools.api.feature.type.GeometryDescriptor;
 import org.geotools.api.filter.Filter;
 import org.geotools.api.filter.sort.SortBy;
 import org.geotools.data.DataUtilities;
 import org.geotools.data.simple.SimpleFeatureCollection;
 import org.geotools.data.simple.SimpleFeatureIterator;
+import org.geotools.factory.CommonFactoryFinder;
 import org.geotools.feature.collection.DecoratingSimpleFeatureCollection;
 import org.geotools.feature.collection.FilteringSimpleFeatureCollection;
 import org.geotools.feature.simple.SimpleFeatureBuilder;
+import org.geotools.feature.simple.SimpleFeatureImpl;
 import org.geotools.geometry.jts.ReferencedEnvelope;
+import org.locationtech.jts.geom.Geometry;
 
 /**
  * The output of {@code tafbm:Morph}: the input collection, streamed, each feature rebuilt with the same feature
@@ -92,18 +98,36 @@ public final class MorphingFeatureCollection extends DecoratingSimpleFeatureColl
         return out;
     }
 
-    /** One feature in, one feature out; not thread-safe (one per reader). */
+    /**
+     * One feature in, one feature out; not thread-safe (one per reader). The output feature is what
+     * {@code SimpleFeatureBuilder} makes of {@code init(f)}, {@code set(geometry, morphed)} and
+     * {@code buildFeature(f.getID())}; for the usual input (a {@code SimpleFeatureImpl} of the schema, with an id,
+     * and a morph of the attribute's binding) it is made without the builder: the same values array (init copies
+     * a SimpleFeatureImpl's values as they are; set converts a value of the binding to itself, per
+     * {@code Converters.convert}), through the same feature factory, saving two arrays, a name lookup and a copy of
+     * the user data per feature (GeoTools 33.1 sources: SimpleFeatureBuilder, FeatureBuilder.convert,
+     * AbstractFeatureFactoryImpl.createSimpleFeature).
+     */
     static final class MorphingIterator implements SimpleFeatureIterator {
         private final SimpleFeatureIterator delegate;
         private final FeatureMorpher.Session session;
+        private final SimpleFeatureType schema;
+        private final FeatureFactory factory;
         private final SimpleFeatureBuilder builder;
         private final String geometryName;
+        private final int geometryIndex;
+        private final Class<?> binding;
 
         MorphingIterator(SimpleFeatureIterator delegate, FeatureMorpher morpher) {
             this.delegate = delegate;
             this.session = morpher.session();
-            this.builder = new SimpleFeatureBuilder(morpher.schema());
-            this.geometryName = morpher.schema().getGeometryDescriptor().getLocalName();
+            this.schema = morpher.schema();
+            this.factory = CommonFactoryFinder.getFeatureFactory(null); // what new SimpleFeatureBuilder(schema) uses
+            this.builder = new SimpleFeatureBuilder(schema, factory);
+            GeometryDescriptor geometry = schema.getGeometryDescriptor();
+            this.geometryName = geometry.getLocalName();
+            this.geometryIndex = schema.indexOf(geometryName);
+            this.binding = geometry.getType().getBinding();
         }
 
         @Override
@@ -114,9 +138,21 @@ public final class MorphingFeatureCollection extends DecoratingSimpleFeatureColl
         @Override
         public SimpleFeature next() throws NoSuchElementException {
             SimpleFeature f = delegate.next();
-            builder.init(f);
-            builder.set(geometryName, session.morph(f));
-            SimpleFeature out = builder.buildFeature(f.getID());
+            Geometry morphed = session.morph(f);
+            SimpleFeature out;
+            if (f.getClass() == SimpleFeatureImpl.class && f.getFeatureType() == schema && f.getID() != null
+                    && binding.isInstance(morphed)) {
+                Object[] values = new Object[f.getAttributeCount()];
+                for (int i = 0; i < values.length; i++) {
+                    values[i] = f.getAttribute(i);
+                }
+                values[geometryIndex] = morphed;
+                out = factory.createSimpleFeature(values, schema, f.getID());
+            } else {
+                builder.init(f);
+                builder.set(geometryName, morphed);
+                out = builder.buildFeature(f.getID());
+            }
             if (f.hasUserData()) {
                 out.getUserData().putAll(f.getUserData());
             }

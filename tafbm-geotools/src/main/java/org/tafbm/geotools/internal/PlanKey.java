@@ -1,5 +1,6 @@
 package org.tafbm.geotools.internal;
 
+import java.util.Arrays;
 import java.util.Objects;
 import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.CoordinateSequence;
@@ -28,35 +29,157 @@ import org.locationtech.jts.geom.impl.PackedCoordinateSequenceFactory;
  * plans are two-dimensional. The SRID is not either: the frame, which the context names, stands for the CRS.
  *
  * <p>A key made for a lookup ({@link #PlanKey}) holds the caller's geometries, no copy and no serialization;
- * {@link #detached()} makes the key that is stored, holding compact two-dimensional copies, so that nothing done
- * later to a drawn or fetched geometry can change a cached key. Immutable once detached. Not API.
+ * {@link #detached()} makes the key that is stored, holding a copy, so that nothing done later to a drawn or
+ * fetched geometry can change a cached key. When both geometries are polygonal (all that
+ * {@link FeatureMorpher} plans) the copy is two flat arrays, the structure (type, parts, rings, ring sizes) and
+ * every x, y in order: a warm lookup then reads the caller's vertices against one contiguous array, not a tree of
+ * ten objects per key scattered over the heap among the plans (the pointer chasing was half the lookup's time
+ * on the benchmark's 1,000-feature layer). It compares exactly as the geometries it was made from did: the
+ * stored type is {@code Polygon} or {@code MultiPolygon} itself, parts {@code Polygon}. Other geometries are kept
+ * as two-dimensional geometry copies ({@link #copy2d}). Immutable once detached. Not API.
  */
 public final class PlanKey {
     private static final GeometryFactory PACKED = new GeometryFactory(PackedCoordinateSequenceFactory.DOUBLE_FACTORY);
     /** The most vertices of a ring that enter the hash. */
     private static final int HASHED_VERTICES = 4;
 
+    /** Structure codes of a flat stored key: the geometry's class, exactly. */
+    private static final int POLYGON = 1;
+    private static final int MULTI_POLYGON = 2;
+
+    /** The geometries: the caller's (lookup key) or copies (stored key of other types); null in a flat key. */
     private final Geometry detailed;
     private final Geometry generalized;
+    /** Flat stored key: the structure of a, then b ({@link #flatten}); null otherwise. */
+    private final int[] shape;
+    /** Flat stored key: x, y of every vertex of a, then b, ring by ring; null otherwise. */
+    private final double[] xy;
     private final String context;
     private final int hash;
 
     /** A lookup key over the caller's geometries (not copied: do not change them while the key is in use). */
     public PlanKey(Geometry detailed, Geometry generalized, String context) {
-        this(detailed, generalized, context, hash(Objects.requireNonNull(detailed, "detailed"),
+        this(detailed, generalized, null, null, context, hash(Objects.requireNonNull(detailed, "detailed"),
                 Objects.requireNonNull(generalized, "generalized"), Objects.requireNonNull(context, "context")));
     }
 
-    private PlanKey(Geometry detailed, Geometry generalized, String context, int hash) {
+    private PlanKey(Geometry detailed, Geometry generalized, int[] shape, double[] xy, String context, int hash) {
         this.detailed = detailed;
         this.generalized = generalized;
+        this.shape = shape;
+        this.xy = xy;
         this.context = context;
         this.hash = hash;
     }
 
-    /** The same key holding two-dimensional copies of its geometries (what the cache stores). */
+    /** The same key holding a two-dimensional copy of its geometries (what the cache stores). */
     public PlanKey detached() {
-        return new PlanKey(copy2d(detailed), copy2d(generalized), context, hash);
+        if (xy != null) {
+            return this; // already a copy, and immutable
+        }
+        if (polygonal(detailed) && polygonal(generalized)) {
+            int[] shape = new int[shapeLength(detailed) + shapeLength(generalized)];
+            double[] xy = new double[2 * (detailed.getNumPoints() + generalized.getNumPoints())];
+            int[] at = new int[2];
+            flatten(detailed, shape, xy, at);
+            flatten(generalized, shape, xy, at);
+            return new PlanKey(null, null, shape, xy, context, hash);
+        }
+        return new PlanKey(copy2d(detailed), copy2d(generalized), null, null, context, hash);
+    }
+
+    private static boolean polygonal(Geometry g) {
+        return g instanceof Polygon || g instanceof MultiPolygon;
+    }
+
+    /** The length of g's structure in {@link #flatten}'s code. */
+    private static int shapeLength(Geometry g) {
+        if (g instanceof Polygon p) {
+            return 1 + polygonLength(p);
+        }
+        int n = 2;
+        for (int i = 0; i < g.getNumGeometries(); i++) {
+            n += polygonLength((Polygon) g.getGeometryN(i));
+        }
+        return n;
+    }
+
+    /** A polygon's number of holes and the size of each ring. */
+    private static int polygonLength(Polygon p) {
+        return 2 + p.getNumInteriorRing();
+    }
+
+    /**
+     * Writes g's structure and vertices at {@code at = {shape index, xy index}}: a polygon as POLYGON, its number
+     * of holes, the size of each ring (shell first); a multipolygon as MULTI_POLYGON, its number of parts, then
+     * each part as a polygon without the code. Every polygon is stored as the class {@code Polygon} itself, as
+     * {@link #copy2d} stores it.
+     */
+    private static void flatten(Geometry g, int[] shape, double[] xy, int[] at) {
+        if (g instanceof Polygon p) {
+            shape[at[0]++] = POLYGON;
+            flattenPolygon(p, shape, xy, at);
+            return;
+        }
+        shape[at[0]++] = MULTI_POLYGON;
+        shape[at[0]++] = g.getNumGeometries();
+        for (int i = 0; i < g.getNumGeometries(); i++) {
+            flattenPolygon((Polygon) g.getGeometryN(i), shape, xy, at);
+        }
+    }
+
+    private static void flattenPolygon(Polygon p, int[] shape, double[] xy, int[] at) {
+        shape[at[0]++] = p.getNumInteriorRing();
+        for (int r = -1; r < p.getNumInteriorRing(); r++) {
+            CoordinateSequence s = ring(p, r);
+            int n = s.size();
+            shape[at[0]++] = n;
+            int x = at[1];
+            for (int i = 0; i < n; i++) {
+                xy[x + 2 * i] = s.getX(i);
+                xy[x + 2 * i + 1] = s.getY(i);
+            }
+            at[1] = x + 2 * n;
+        }
+    }
+
+    /** This flat key against a and b (any geometries): the same test as {@link #same} on the copies. */
+    private boolean matches(Geometry a, Geometry b) {
+        int[] at = new int[2];
+        return matches(a, at) && matches(b, at);
+    }
+
+    private boolean matches(Geometry g, int[] at) {
+        if (shape[at[0]++] == POLYGON) {
+            return g.getClass() == Polygon.class && matchesPolygon((Polygon) g, at);
+        }
+        int parts = shape[at[0]++];
+        if (g.getClass() != MultiPolygon.class || g.getNumGeometries() != parts) {
+            return false;
+        }
+        for (int i = 0; i < parts; i++) {
+            Geometry part = g.getGeometryN(i);
+            if (part.getClass() != Polygon.class || !matchesPolygon((Polygon) part, at)) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    private boolean matchesPolygon(Polygon p, int[] at) {
+        int holes = shape[at[0]++];
+        if (p.getNumInteriorRing() != holes) {
+            return false;
+        }
+        for (int r = -1; r < holes; r++) {
+            CoordinateSequence s = ring(p, r);
+            int n = shape[at[0]++];
+            if (s.size() != n || !same(s, xy, at[1])) {
+                return false;
+            }
+            at[1] += 2 * n;
+        }
+        return true;
     }
 
     private static int hash(Geometry a, Geometry b, String context) {
@@ -150,14 +273,11 @@ public final class PlanKey {
         if (t.size() != n) {
             return false;
         }
-        // the usual hit: a fetched ring (coordinate objects) against a stored one (packed x, y): plain loads
-        if (t instanceof PackedCoordinateSequence.Double p && p.getDimension() == 2
-                && s instanceof CoordinateArraySequence) {
-            return same(s.toCoordinateArray(), p.getRawCoordinates());
+        if (t instanceof PackedCoordinateSequence.Double p && p.getDimension() == 2) {
+            return same(s, p.getRawCoordinates(), 0);
         }
-        if (s instanceof PackedCoordinateSequence.Double p && p.getDimension() == 2
-                && t instanceof CoordinateArraySequence) {
-            return same(t.toCoordinateArray(), p.getRawCoordinates());
+        if (s instanceof PackedCoordinateSequence.Double p && p.getDimension() == 2) {
+            return same(t, p.getRawCoordinates(), 0);
         }
         for (int i = 0; i < n; i++) {
             if (Double.doubleToLongBits(s.getX(i)) != Double.doubleToLongBits(t.getX(i))
@@ -168,11 +288,22 @@ public final class PlanKey {
         return true;
     }
 
-    /** Coordinates (the sequence's own array, not copied) against packed x, y of the same length. */
-    private static boolean same(Coordinate[] c, double[] xy) {
-        for (int i = 0; i < c.length; i++) {
-            if (Double.doubleToLongBits(c[i].x) != Double.doubleToLongBits(xy[2 * i])
-                    || Double.doubleToLongBits(c[i].y) != Double.doubleToLongBits(xy[2 * i + 1])) {
+    /** The sequence's x, y against packed x, y from {@code from} (as many vertices as the sequence has). */
+    private static boolean same(CoordinateSequence s, double[] xy, int from) {
+        if (s instanceof CoordinateArraySequence) {
+            // the usual hit, a fetched ring of coordinate objects: its own array (not a copy), plain loads
+            Coordinate[] c = s.toCoordinateArray();
+            for (int i = 0; i < c.length; i++) {
+                if (Double.doubleToLongBits(c[i].x) != Double.doubleToLongBits(xy[from + 2 * i])
+                        || Double.doubleToLongBits(c[i].y) != Double.doubleToLongBits(xy[from + 2 * i + 1])) {
+                    return false;
+                }
+            }
+            return true;
+        }
+        for (int i = 0; i < s.size(); i++) {
+            if (Double.doubleToLongBits(s.getX(i)) != Double.doubleToLongBits(xy[from + 2 * i])
+                    || Double.doubleToLongBits(s.getY(i)) != Double.doubleToLongBits(xy[from + 2 * i + 1])) {
                 return false;
             }
         }
@@ -213,8 +344,22 @@ public final class PlanKey {
 
     @Override
     public boolean equals(Object o) {
-        return o instanceof PlanKey k && k.hash == hash && k.context.equals(context) && same(k.detailed, detailed)
-                && same(k.generalized, generalized);
+        return o instanceof PlanKey k && k.hash == hash && k.context.equals(context) && sameGeometries(k);
+    }
+
+    /** Whether both keys hold the same two geometries, whatever their forms (package-private for the test). */
+    boolean sameGeometries(PlanKey k) {
+        if (xy != null && k.xy != null) {
+            // Arrays.equals compares doubles as doubleToLongBits does: -0.0 is not 0.0, NaN is NaN
+            return Arrays.equals(shape, k.shape) && Arrays.equals(xy, k.xy);
+        }
+        if (k.xy != null) {
+            return k.matches(detailed, generalized); // the usual hit: a lookup against a stored key
+        }
+        if (xy != null) {
+            return matches(k.detailed, k.generalized);
+        }
+        return same(k.detailed, detailed) && same(k.generalized, generalized);
     }
 
     @Override
@@ -224,6 +369,7 @@ public final class PlanKey {
 
     @Override
     public String toString() {
-        return "PlanKey[" + detailed.getNumPoints() + "+" + generalized.getNumPoints() + " vertices, " + context + "]";
+        int vertices = xy != null ? xy.length / 2 : detailed.getNumPoints() + generalized.getNumPoints();
+        return "PlanKey[" + vertices + " vertices, " + context + "]";
     }
 }

@@ -171,6 +171,74 @@ class PlanKeyTest {
         assertThat(stored).isNotEqualTo(new PlanKey(a, withHole, "ctx"));
     }
 
+    /**
+     * The stored key of a polygonal pair is two flat arrays (structure, coordinates): it must tell apart exactly
+     * what the geometries themselves told apart. Every key of a catalogue against every other, in each of the
+     * three pairings of forms (lookup against stored, stored against lookup, stored against stored), agrees with
+     * the geometry comparison of the lookups, including pairs whose coordinates are the same sequence in another
+     * structure (the parts split differently between a and b, a ring moved from a's holes into another part).
+     */
+    @Test
+    void flatStoredKeysTellApartWhatTheGeometriesTellApart() {
+        Polygon p1 = poly("POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0))");
+        Polygon p2 = poly("POLYGON ((20 0, 30 0, 30 10, 20 10, 20 0))");
+        Polygon p3 = poly("POLYGON ((40 0, 50 0, 50 10, 40 10, 40 0))");
+        Polygon withHole = poly("POLYGON ((0 0, 30 0, 30 30, 0 30, 0 0), (10 10, 10 20, 20 20, 20 10, 10 10))");
+        Polygon shellOnly = poly("POLYGON ((0 0, 30 0, 30 30, 0 30, 0 0))");
+        Polygon holeAsShell = poly("POLYGON ((10 10, 10 20, 20 20, 20 10, 10 10))");
+        GeometryFactory packed = new GeometryFactory(new TwoDimensional(true));
+        Geometry[][] pairs = {
+            {A, B},
+            {packed.createGeometry(A), packed.createGeometry(B)}, // the same content in another storage
+            {B, A},
+            {GF.createMultiPolygon(new Polygon[] {A}), B},
+            {A, withHole},
+            {A, GF.createMultiPolygon(new Polygon[] {shellOnly, holeAsShell})}, // withHole's rings as two parts
+            {GF.createMultiPolygon(new Polygon[] {p1, p2}), GF.createMultiPolygon(new Polygon[] {p3})},
+            {GF.createMultiPolygon(new Polygon[] {p1}), GF.createMultiPolygon(new Polygon[] {p2, p3})},
+            {GF.createMultiPolygon(new Polygon[] {p1, p2, p3}), GF.createMultiPolygon(new Polygon[0])},
+            {GF.createMultiPolygon(new Polygon[] {p1, GF.createPolygon()}), p2}, // an empty part is kept
+            {GF.createMultiPolygon(new Polygon[] {p1}), p2},
+            {collidingWithA(), B},
+        };
+        int equalPairs = 0;
+        for (int i = 0; i < pairs.length; i++) {
+            PlanKey lookupI = new PlanKey(pairs[i][0], pairs[i][1], "ctx");
+            PlanKey storedI = lookupI.detached();
+            for (int j = 0; j < pairs.length; j++) {
+                PlanKey lookupJ = new PlanKey(pairs[j][0], pairs[j][1], "ctx");
+                PlanKey storedJ = lookupJ.detached();
+                boolean expected = PlanKey.same(pairs[i][0], pairs[j][0]) && PlanKey.same(pairs[i][1], pairs[j][1]);
+                assertThat(lookupI.sameGeometries(storedJ)).as("lookup %d, stored %d", i, j).isEqualTo(expected);
+                assertThat(storedI.sameGeometries(lookupJ)).as("stored %d, lookup %d", i, j).isEqualTo(expected);
+                assertThat(storedI.sameGeometries(storedJ)).as("stored %d, stored %d", i, j).isEqualTo(expected);
+                assertThat(storedI.equals(lookupJ)).isEqualTo(lookupI.equals(lookupJ));
+                equalPairs += expected ? 1 : 0;
+            }
+        }
+        // the diagonal and the two storages of (A, B) both ways: nothing else is equal
+        assertThat(equalPairs).isEqualTo(pairs.length + 2);
+    }
+
+    @Test
+    void aPairThatIsNotPolygonalIsStoredAsGeometryCopies() {
+        Geometry line = GF.createLineString(A.getCoordinates());
+        Polygon a = (Polygon) A.copy();
+        PlanKey stored = new PlanKey(a, line, "ctx").detached();
+        assertThat(stored).isEqualTo(new PlanKey(A, line.copy(), "ctx")).isNotEqualTo(new PlanKey(A, B, "ctx"));
+        assertThat(stored.detached()).isEqualTo(stored);
+        a.getExteriorRing().getCoordinateSequence().setOrdinate(1, 0, 0.0);
+        a.geometryChanged();
+        assertThat(stored).isEqualTo(new PlanKey(A, line, "ctx")).isNotEqualTo(new PlanKey(a, line, "ctx"));
+        // a flat stored key is already a copy: detaching it again gives it back, and the cache keeps one entry
+        PlanKey flat = new PlanKey(A, B, "ctx").detached();
+        assertThat(flat.detached()).isSameAs(flat);
+        BoundedCache<PlanKey, String> cache = new BoundedCache<>(16);
+        assertThat(cache.putIfAbsent(flat, "plan")).isTrue();
+        assertThat(cache.putIfAbsent(new PlanKey(A.copy(), B.copy(), "ctx").detached(), "again")).isFalse();
+        assertThat(cache.size()).isEqualTo(1);
+    }
+
     /** Two-dimensional coordinates: {@link CoordinateXY} objects, or packed x, y (as the stored key holds them). */
     private static final class TwoDimensional implements CoordinateSequenceFactory {
         private final boolean packed;

@@ -1,0 +1,233 @@
+package org.tafbm.geotools;
+
+import java.lang.management.ManagementFactory;
+import java.lang.management.ThreadMXBean;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.function.LongSupplier;
+import java.util.logging.Logger;
+import org.geotools.api.feature.FeatureFactory;
+import org.geotools.api.feature.simple.SimpleFeature;
+import org.geotools.data.simple.SimpleFeatureCollection;
+import org.geotools.data.simple.SimpleFeatureIterator;
+import org.geotools.factory.CommonFactoryFinder;
+import org.locationtech.jts.geom.Geometry;
+import org.tafbm.geotools.internal.BoundedCache;
+import org.tafbm.geotools.internal.FeatureMorpher;
+import org.tafbm.geotools.internal.MorphSettings;
+import org.tafbm.geotools.internal.OnceLog;
+import org.tafbm.geotools.internal.PlanKey;
+import org.tafbm.morph.MorphPlan;
+import org.tafbm.morph.TafbmMorpher;
+import org.tafbm.morph.TafbmOptions;
+
+/**
+ * Diagnostic (test-scope tool, run by hand): where {@code TransformationBenchmark.morphWarm}'s time goes, on
+ * its layer ({@link TiledLayer}, 1,000 features, g cycling through 0.05:0.05:0.95 per request), timed on this
+ * thread's CPU clock (ThreadMXBean, so other processes on a busy machine do not count; GC threads do not
+ * either). Each variant is one request's worth of 1,000 features; variants alternate within each round, and the
+ * median and quartiles over all rounds are printed, in ns per feature:
+ *
+ * <ul>
+ *   <li>plain: the benchmark's plainIteration (a pass over the input reading each default geometry);</li>
+ *   <li>warm: the benchmark's morphWarm (execute, then the same pass over the output; plans cached);</li>
+ *   <li>request: execute, open and close the output iterator (the fixed cost per request);</li>
+ *   <li>morph: FeatureMorpher's per-feature work alone over features read beforehand;</li>
+ *   <li>key: the cache key and lookup alone (PlanKey, BoundedCache.getIfPresent) over those features;</li>
+ *   <li>hash: the key's hash alone;</li>
+ *   <li>eval: MorphPlan.evaluate alone, the same plans in the same order;</li>
+ *   <li>build: the output feature built as MorphingIterator builds it, over those features.</li>
+ * </ul>
+ *
+ * <p>Args: rounds (default 30), requests per variant and round (default 5), optionally the variants to run
+ * (comma-separated; plain and warm are needed for the ratio).
+ */
+public final class WarmPathTiming {
+    private static final int FEATURES = 1000;
+    private static final double TA = 10_000;
+    private static final double TB = 50_000;
+    private static final ThreadMXBean CPU = ManagementFactory.getThreadMXBean();
+
+    private WarmPathTiming() {
+    }
+
+    /** Prints the split (see the class doc); ns per feature on this thread's CPU clock. */
+    public static void main(String[] args) {
+        int rounds = args.length > 0 ? Integer.parseInt(args[0]) : 30;
+        int reps = args.length > 1 ? Integer.parseInt(args[1]) : 5;
+        Map<String, LongSupplier> variants = variants();
+        if (args.length > 2) { // a subset, e.g. for a profiler: plain,warm
+            variants.keySet().retainAll(List.of(args[2].split(",")));
+        }
+        Map<String, List<Double>> times = new LinkedHashMap<>();
+        variants.keySet().forEach(k -> times.put(k, new ArrayList<>()));
+        long sink = 0;
+        for (int r = -5; r < rounds; r++) { // 5 rounds of warm-up
+            for (Map.Entry<String, LongSupplier> v : variants.entrySet()) {
+                for (int i = 0; i < reps; i++) {
+                    long t0 = CPU.getCurrentThreadCpuTime();
+                    sink += v.getValue().getAsLong();
+                    long t = CPU.getCurrentThreadCpuTime() - t0;
+                    if (r >= 0) {
+                        times.get(v.getKey()).add((double) t / FEATURES);
+                    }
+                }
+            }
+        }
+        System.out.printf(Locale.ROOT, "%-8s %8s %8s %8s  (ns per feature, thread CPU, %d requests each; sink %d)%n",
+                "variant", "q1", "median", "q3", rounds * reps, sink);
+        times.forEach((k, v) -> {
+            double[] s = quartiles(v);
+            System.out.printf(Locale.ROOT, "%-8s %8.0f %8.0f %8.0f%n", k, s[0], s[1], s[2]);
+        });
+        // the ratio within each round (the same minute of load for both), then its spread over the rounds
+        List<Double> ratios = new ArrayList<>();
+        List<Double> warm = times.get("warm");
+        List<Double> plain = times.get("plain");
+        for (int r = 0; r < rounds; r++) {
+            ratios.add(quartiles(warm.subList(r * reps, (r + 1) * reps))[1]
+                    / quartiles(plain.subList(r * reps, (r + 1) * reps))[1]);
+        }
+        double[] q = quartiles(ratios);
+        System.out.printf(Locale.ROOT, "warm/plain per round: median %.2f (q1 %.2f, q3 %.2f)%n", q[1], q[0], q[2]);
+    }
+
+    /**
+     * The variants (see the class doc) over one new fixture: each call is one request's worth of features. Public
+     * for {@link WarmPathAb}, which runs two builds' variants side by side.
+     */
+    public static Map<String, LongSupplier> variants() {
+        Fixture x = new Fixture();
+        Map<String, LongSupplier> variants = new LinkedHashMap<>();
+        variants.put("plain", () -> TiledLayer.drain(x.layer));
+        variants.put("warm", () -> TiledLayer.drain(x.morph(x.nextScale())));
+        variants.put("request", x::request);
+        variants.put("morph", x::morphOnly);
+        variants.put("key", x::keyOnly);
+        variants.put("hash", x::hashOnly);
+        variants.put("eval", x::evalOnly);
+        variants.put("build", x::buildOnly);
+        return variants;
+    }
+
+    static double[] quartiles(List<Double> v) {
+        double[] s = v.stream().mapToDouble(Double::doubleValue).sorted().toArray();
+        return new double[] {s[s.length / 4], s[s.length / 2], s[3 * s.length / 4]};
+    }
+
+    /** The layer, a warm process and what the parts need. */
+    private static final class Fixture {
+        final SimpleFeatureCollection layer = TiledLayer.layer(FEATURES, false);
+        final BoundedCache<PlanKey, FeatureMorpher.PlanEntry> cache = new BoundedCache<>(10_000);
+        final MorphProcess process = new MorphProcess(TafbmMorpher::new, cache,
+                new OnceLog(Logger.getLogger("WarmPathTiming"), 10_000));
+        final List<SimpleFeature> read = new ArrayList<>();
+        final Geometry[] a = new Geometry[FEATURES];
+        final Geometry[] b = new Geometry[FEATURES];
+        final MorphPlan[] plans = new MorphPlan[FEATURES];
+        final String[] scales = new String[19];
+        final String context;
+        final FeatureFactory factory = CommonFactoryFinder.getFeatureFactory(null);
+        int scale;
+
+        Fixture() {
+            for (int i = 0; i < scales.length; i++) {
+                double g = (i + 1) * 0.05;
+                scales[i] = String.format(Locale.ROOT, "%.1f", TB - g * (TB - TA));
+            }
+            TiledLayer.drain(morph(scales[0])); // plans every pair into the cache
+            try (SimpleFeatureIterator it = layer.features()) {
+                while (it.hasNext()) {
+                    SimpleFeature f = it.next();
+                    a[read.size()] = (Geometry) f.getAttribute(NlsLayer.A);
+                    b[read.size()] = (Geometry) f.getAttribute(NlsLayer.B);
+                    plans[read.size()] = new TafbmMorpher().plan(a[read.size()], b[read.size()]);
+                    read.add(f);
+                }
+            }
+            TafbmOptions o = TafbmOptions.defaults();
+            context = new TafbmMorpher(o).name() + "|" + o + "|projected"; // FeatureMorpher's context
+            System.out.println("context: " + context.length() + " chars; vertices a+b per feature: "
+                    + Arrays.stream(a).mapToInt(Geometry::getNumPoints).sum() / (double) FEATURES + " + "
+                    + Arrays.stream(b).mapToInt(Geometry::getNumPoints).sum() / (double) FEATURES);
+        }
+
+        String nextScale() {
+            String s = scales[scale];
+            scale = scale + 1 == scales.length ? 0 : scale + 1;
+            return s;
+        }
+
+        double nextG() {
+            return MorphSettings.of(NlsLayer.B, null, nextScale(), TA, TB, "linear", null, null).g();
+        }
+
+        SimpleFeatureCollection morph(String s) {
+            return process.execute(layer, NlsLayer.B, null, s, TA, TB, "linear", null, null);
+        }
+
+        long request() {
+            SimpleFeatureCollection out = morph(nextScale());
+            try (SimpleFeatureIterator it = out.features()) {
+                return it.hashCode() & 1;
+            }
+        }
+
+        long morphOnly() {
+            MorphSettings settings = MorphSettings.of(NlsLayer.B, null, nextScale(), TA, TB, "linear", null, null);
+            FeatureMorpher.Session s = new FeatureMorpher(settings, layer.getSchema(), TafbmMorpher::new, cache,
+                    new OnceLog(Logger.getLogger("WarmPathTiming"), 10)).session();
+            long n = 0;
+            for (SimpleFeature f : read) {
+                n += s.morph(f).getNumPoints();
+            }
+            return n;
+        }
+
+        long keyOnly() {
+            long n = 0;
+            for (int i = 0; i < FEATURES; i++) {
+                n += cache.getIfPresent(new PlanKey(a[i], b[i], context)) == null ? 1 : 2;
+            }
+            return n;
+        }
+
+        long hashOnly() {
+            long n = 0;
+            for (int i = 0; i < FEATURES; i++) {
+                n += new PlanKey(a[i], b[i], context).hashCode();
+            }
+            return n;
+        }
+
+        long evalOnly() {
+            double g = nextG();
+            long n = 0;
+            for (MorphPlan p : plans) {
+                n += p.evaluate(g).geometry().getNumPoints();
+            }
+            return n;
+        }
+
+        long buildOnly() {
+            long n = 0;
+            for (SimpleFeature f : read) {
+                Object[] values = new Object[f.getAttributeCount()];
+                for (int k = 0; k < values.length; k++) {
+                    values[k] = f.getAttribute(k);
+                }
+                values[0] = f.getAttribute(NlsLayer.B);
+                SimpleFeature out = factory.createSimpleFeature(values, layer.getSchema(), f.getID());
+                if (f.hasUserData()) {
+                    out.getUserData().putAll(f.getUserData());
+                }
+                n += ((Geometry) out.getDefaultGeometry()).getNumPoints();
+            }
+            return n;
+        }
+    }
+}
