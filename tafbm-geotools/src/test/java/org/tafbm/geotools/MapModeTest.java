@@ -21,6 +21,7 @@ import org.geotools.geometry.jts.ReferencedEnvelope;
 import org.geotools.process.ProcessException;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
+import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.Point;
 import org.locationtech.jts.io.WKTReader;
@@ -141,6 +142,35 @@ class MapModeTest {
         a.geometryChanged();
         assertThat(stored).isEqualTo(new MapPlanKey("1:1", List.of(wkt("POLYGON ((0 0, 8 0, 8 8, 0 8, 0 0))")), b,
                 Double.NaN, "ctx"));
+    }
+
+    @Test
+    void cacheKeysHashAFewVerticesAndCompareThemAll() {
+        // 9 coordinates: the hash reads 0, 2, 4 and 6; vertex 1 moved by 1 nm is the same hash, another key
+        Geometry a = wkt("POLYGON ((0 0, 4 0, 8 0, 8 4, 8 8, 4 8, 0 8, 0 4, 0 0))");
+        Geometry moved = wkt("POLYGON ((0 0, 4.000000001 0, 8 0, 8 4, 8 8, 4 8, 0 8, 0 4, 0 0))");
+        Geometry b = wkt("POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0))");
+        MapPlanKey k = new MapPlanKey("1:1", List.of(a), b, Double.NaN, "ctx");
+        MapPlanKey k2 = new MapPlanKey("1:1", List.of(moved), b, Double.NaN, "ctx");
+        assertThat(k2).hasSameHashCodeAs(k).isNotEqualTo(k).isNotEqualTo(k.detached());
+        BoundedCache<MapPlanKey, String> cache = new BoundedCache<>(16);
+        cache.putIfAbsent(k.detached(), "plan of a");
+        assertThat(cache.getIfPresent(k2)).isNull();
+        assertThat(cache.getIfPresent(new MapPlanKey("1:1", List.of(a.copy()), b.copy(), Double.NaN, "ctx")))
+                .isEqualTo("plan of a");
+        // equalsExact takes -0.0 as 0.0: so must the hash, or an equal key would be missed
+        Coordinate[] c = a.getCoordinates().clone();
+        c[0] = new Coordinate(0, -0.0);
+        c[8] = new Coordinate(0, -0.0);
+        Geometry negativeZero = a.getFactory().createPolygon(c);
+        assertThat(1 / negativeZero.getCoordinates()[0].y).isNegative();
+        MapPlanKey k3 = new MapPlanKey("1:1", List.of(negativeZero), b, Double.NaN, "ctx");
+        assertThat(k3).isEqualTo(k).hasSameHashCodeAs(k);
+        // the structure counts: the same rings as one polygon with a hole, or as two parts
+        Geometry holed = wkt("POLYGON ((0 0, 30 0, 30 30, 0 30, 0 0), (10 10, 10 20, 20 20, 20 10, 10 10))");
+        Geometry parts = wkt("MULTIPOLYGON (((0 0, 30 0, 30 30, 0 30, 0 0)), ((10 10, 10 20, 20 20, 20 10, 10 10)))");
+        assertThat(new MapPlanKey("1:1", List.of(holed), b, Double.NaN, "ctx"))
+                .isNotEqualTo(new MapPlanKey("1:1", List.of(parts), b, Double.NaN, "ctx"));
     }
 
     @Test

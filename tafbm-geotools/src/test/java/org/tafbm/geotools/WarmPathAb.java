@@ -18,7 +18,9 @@ import java.util.function.LongSupplier;
  * Diagnostic (test-scope tool, run by hand): {@link WarmPathTiming}'s variants for two builds of tafbm-geotools's
  * main classes in one JVM, requests of the two interleaved, so that both see the same minutes of load on a busy
  * machine. Each build's classes (org.tafbm.geotools.*, this test code included) are loaded child-first by their
- * own class loader; GeoTools, JTS and the core are shared. Prints, per variant, each build's median ns per feature
+ * own class loader; GeoTools, JTS and the core are shared. Which build goes first alternates request by request.
+ * The variants that run the same code in both builds (eval, build, hash; plain) show the method's own bias and
+ * noise. Prints, per variant, each build's median ns per feature
  * (thread CPU) and the median over rounds of the per-round ratio B / A, and each build's warm / plain.
  *
  * <p>Args: the main classes of build A (e.g. main's, compiled to a directory), of build B, the test classes
@@ -43,7 +45,8 @@ public final class WarmPathAb {
         for (int r = -5; r < rounds; r++) {
             for (Map.Entry<String, List<List<Double>>> v : times.entrySet()) {
                 for (int i = 0; i < reps; i++) {
-                    for (int b = 0; b < 2; b++) {
+                    for (int k = 0; k < 2; k++) {
+                        int b = (i + k) % 2; // A first, then B first: neither always runs in the other's wake
                         long t0 = CPU.getCurrentThreadCpuTime();
                         sink += builds.get(b).get(v.getKey()).getAsLong();
                         long t = CPU.getCurrentThreadCpuTime() - t0;

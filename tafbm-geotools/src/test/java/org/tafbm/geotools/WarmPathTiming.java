@@ -1,5 +1,7 @@
 package org.tafbm.geotools;
 
+import java.io.IOException;
+import java.io.UncheckedIOException;
 import java.lang.management.ManagementFactory;
 import java.lang.management.ThreadMXBean;
 import java.util.ArrayList;
@@ -40,7 +42,10 @@ import org.tafbm.morph.TafbmOptions;
  *   <li>key: the cache key and lookup alone (PlanKey, BoundedCache.getIfPresent) over those features;</li>
  *   <li>hash: the key's hash alone;</li>
  *   <li>eval: MorphPlan.evaluate alone, the same plans in the same order;</li>
- *   <li>build: the output feature built as MorphingIterator builds it, over those features.</li>
+ *   <li>build: the output feature built as MorphingIterator builds it, over those features;</li>
+ *   <li>with {@code -Dwarmpath.map=true}, the whole map (the bundled NLS map as the FULL JOIN view, as
+ *       TransformationBenchmark's map benchmarks): mapPlain, a pass over the view, and mapWarm, the process in
+ *       whole-map mode with its map plans cached; per request, so the printed figure is µs per request.</li>
  * </ul>
  *
  * <p>Args: rounds (default 30), requests per variant and round (default 5), optionally the variants to run
@@ -84,10 +89,13 @@ public final class WarmPathTiming {
             double[] s = quartiles(v);
             System.out.printf(Locale.ROOT, "%-8s %8.0f %8.0f %8.0f%n", k, s[0], s[1], s[2]);
         });
-        // the ratio within each round (the same minute of load for both), then its spread over the rounds
-        List<Double> ratios = new ArrayList<>();
         List<Double> warm = times.get("warm");
         List<Double> plain = times.get("plain");
+        if (warm == null || plain == null) {
+            return;
+        }
+        // the ratio within each round (the same minute of load for both), then its spread over the rounds
+        List<Double> ratios = new ArrayList<>();
         for (int r = 0; r < rounds; r++) {
             ratios.add(quartiles(warm.subList(r * reps, (r + 1) * reps))[1]
                     / quartiles(plain.subList(r * reps, (r + 1) * reps))[1]);
@@ -111,12 +119,38 @@ public final class WarmPathTiming {
         variants.put("hash", x::hashOnly);
         variants.put("eval", x::evalOnly);
         variants.put("build", x::buildOnly);
+        if (Boolean.getBoolean("warmpath.map")) {
+            MapFixture m = new MapFixture();
+            variants.put("mapPlain", () -> TiledLayer.drain(m.view));
+            variants.put("mapWarm", () -> TiledLayer.drain(m.morph(x.nextScale())));
+        }
         return variants;
     }
 
     static double[] quartiles(List<Double> v) {
         double[] s = v.stream().mapToDouble(Double::doubleValue).sorted().toArray();
         return new double[] {s[s.length / 4], s[s.length / 2], s[3 * s.length / 4]};
+    }
+
+    /** The bundled whole map as the FULL JOIN view, with a process whose map plans are cached. */
+    private static final class MapFixture {
+        final SimpleFeatureCollection view;
+        final MorphProcess process = new MorphProcess(TafbmMorpher::new, new BoundedCache<>(10_000),
+                new BoundedCache<>(10_000), new OnceLog(Logger.getLogger("WarmPathTiming.map"), 10_000));
+
+        MapFixture() {
+            try {
+                view = NlsMapLayer.source(NlsMapLayer.store()).getFeatures();
+            } catch (IOException e) {
+                throw new UncheckedIOException(e);
+            }
+            TiledLayer.drain(morph("30000.0")); // plans every map feature into the cache
+        }
+
+        SimpleFeatureCollection morph(String scale) {
+            return process.execute(view, NlsMapLayer.B, null, scale, TA, TB, "linear", null, null, NlsMapLayer.ID,
+                    null, null, null, null, null);
+        }
     }
 
     /** The layer, a warm process and what the parts need. */

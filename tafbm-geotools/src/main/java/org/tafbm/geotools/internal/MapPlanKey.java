@@ -4,19 +4,25 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
 import org.locationtech.jts.geom.CoordinateSequence;
-import org.locationtech.jts.geom.CoordinateSequenceFilter;
 import org.locationtech.jts.geom.Geometry;
+import org.locationtech.jts.geom.LineString;
+import org.locationtech.jts.geom.Point;
+import org.locationtech.jts.geom.Polygon;
 
 /**
  * The cache key of one map feature's plan: its relation, the detailed geometries in their canonical order, the
  * generalized geometry, the marker angle and a context string (options, strategy, frame). The hash is taken
- * from the coordinates; {@link #equals} compares every geometry exactly ({@link Geometry#equalsExact(Geometry)}:
- * type, structure and each coordinate), so a hash collision never hands out another building's plan.
+ * from the structure and a few coordinates of each ring; {@link #equals} compares every geometry exactly
+ * ({@link Geometry#equalsExact(Geometry)}: type, structure and each coordinate), so a hash collision never hands
+ * out another building's plan.
  *
  * <p>A key made for a lookup holds the caller's geometries (no copy); {@link #detached()} makes the copy that is
  * stored, so that nothing the renderer later does to a drawn geometry can change a cached key. Not API.
  */
 public final class MapPlanKey {
+    /** The most vertices of a sequence that enter the hash. */
+    private static final int HASHED_VERTICES = 4;
+
     private final String relation;
     private final List<Geometry> detailed;
     private final Geometry generalized;
@@ -56,29 +62,43 @@ public final class MapPlanKey {
                 azimuth, context, 0);
     }
 
+    /**
+     * The hash of g's type and structure and of at most {@value #HASHED_VERTICES} coordinates of each of its
+     * sequences, evenly spaced (as {@link PlanKey}'s): a constant cost per ring, where reading every vertex twice
+     * (here and in {@link #equals}) cost as much again as the comparison. Geometries that
+     * {@link Geometry#equalsExact(Geometry)} finds equal have the same structure and coordinates, so the same hash.
+     */
     private static int hash(Geometry g) {
-        int[] h = {g.getGeometryType().hashCode()};
-        g.apply(new CoordinateSequenceFilter() {
-            @Override
-            public void filter(CoordinateSequence seq, int i) {
-                // + 0.0 makes -0.0 hash as 0.0, which equalsExact takes as equal
-                h[0] = 31 * (31 * h[0] + Double.hashCode(seq.getX(i) + 0.0)) + Double.hashCode(seq.getY(i) + 0.0);
-                if (i == seq.size() - 1) {
-                    h[0] = 31 * h[0] + seq.size(); // ring and part boundaries
-                }
+        int h = g.getGeometryType().hashCode();
+        if (g instanceof Polygon p) {
+            h = 31 * h + hash(p.getExteriorRing().getCoordinateSequence());
+            for (int i = 0; i < p.getNumInteriorRing(); i++) {
+                h = 31 * h + hash(p.getInteriorRingN(i).getCoordinateSequence());
             }
+            return 31 * h + p.getNumInteriorRing();
+        }
+        if (g instanceof LineString l) {
+            return 31 * h + hash(l.getCoordinateSequence());
+        }
+        if (g instanceof Point p) {
+            return 31 * h + hash(p.getCoordinateSequence());
+        }
+        for (int i = 0; i < g.getNumGeometries(); i++) {
+            h = 31 * h + hash(g.getGeometryN(i));
+        }
+        return 31 * h + g.getNumGeometries();
+    }
 
-            @Override
-            public boolean isDone() {
-                return false;
-            }
-
-            @Override
-            public boolean isGeometryChanged() {
-                return false;
-            }
-        });
-        return h[0];
+    private static int hash(CoordinateSequence s) {
+        int n = s.size();
+        int h = n;
+        int k = Math.min(n, HASHED_VERTICES);
+        for (int j = 0; j < k; j++) {
+            int i = j * n / k;
+            // + 0.0 makes -0.0 hash as 0.0, which equalsExact takes as equal
+            h = 31 * (31 * h + Double.hashCode(s.getX(i) + 0.0)) + Double.hashCode(s.getY(i) + 0.0);
+        }
+        return h;
     }
 
     @Override
