@@ -413,10 +413,9 @@ final class SlotSpike {
             if (!offB[k] || !offB[k1] || !near.contains(a[k]) || !near.contains(a[k1])) {
                 continue;
             }
-            Coordinate prev = a[(k - 1 + n) % n];
-            Coordinate next = a[(k + 2) % n];
-            double[] in = unit(prev, a[k]);
-            double[] out = unit(a[k1], next);
+            double jog = a[k].distance(a[k1]) / 4;
+            double[] in = wallBeside(a, k, -1, jog);
+            double[] out = wallBeside(a, k1, 1, jog);
             if (in[0] * -out[0] + in[1] * -out[1] < Math.cos(Math.toRadians(walls))) {
                 continue; // the walls beside the end wall are not opposite (tested before the distance: cheaper)
             }
@@ -436,6 +435,28 @@ final class SlotSpike {
     }
 
     /**
+     * The direction (along the ring) of the first side of a from vertex {@code from} (step −1: the side arriving
+     * there, +1: the side leaving it) that is not a jog shorter than {@code jog}, looking past up to
+     * {@value #JOGS} jogs: the wall beside an end wall whose corners jog.
+     */
+    private static double[] wallBeside(Coordinate[] a, int from, int step, double jog) {
+        int n = a.length;
+        int i = from;
+        for (int s = 0; s < JOGS; s++) {
+            int j = ((i + step) % n + n) % n;
+            if (a[i].distance(a[j]) >= jog) {
+                break;
+            }
+            i = j;
+        }
+        int j = ((i + step) % n + n) % n;
+        return step < 0 ? unit(a[j], a[i]) : unit(a[i], a[j]);
+    }
+
+    /** How many jogs at an end wall's corner {@link #wallBeside} looks past. */
+    static final int JOGS = 3;
+
+    /**
      * The slot with end wall k whose centre line runs along u inside the part; else, of those whose line turns from
      * u by at most {@link #WALLS} (in steps of a degree) and runs inside it, the one whose line keeps farthest from
      * a's ring (down the middle of a slot whose walls jog, through its narrowest place); or null.
@@ -447,7 +468,10 @@ final class SlotSpike {
             return straight; // along the walls' own direction: they keep it (and their right angles)
         }
         if (walls < WALLS) {
-            return null; // a notch's spike runs along its walls only, so that they keep their right angles
+            // else square to b's side where u meets it: a's walls, within STRAIGHT of it, turn as b's sides do
+            Slot square = squareToB(a, b, k, u, tol, walls);
+            return square != null && covering.covers(f.createLineString(new Coordinate[] {square.p(), square.t()}))
+                    ? square : null;
         }
         Slot best = null;
         double clearance = -1;
@@ -470,6 +494,25 @@ final class SlotSpike {
             }
         }
         return best;
+    }
+
+    /**
+     * The slot with end wall k whose centre line is square to the side of b that u meets (within
+     * {@link #STRAIGHT} of u), or null.
+     */
+    private static Slot squareToB(Coordinate[] a, Coordinate[] b, int k, double[] u, double tol, double walls) {
+        double[] hit = {Double.POSITIVE_INFINITY, -1};
+        ray(b, mid(a[k], a[(k + 1) % a.length]), u, hit);
+        if (hit[1] < 0) {
+            return null;
+        }
+        int side = (int) hit[1];
+        double[] d = unit(b[side], b[(side + 1) % b.length]);
+        double[] v = {d[1], -d[0]}; // out of b (counter-clockwise: b's inside is on the left)
+        if (v[0] * u[0] + v[1] * u[1] < Math.cos(Math.toRadians(STRAIGHT))) {
+            return null;
+        }
+        return along(a, b, k, v, tol, walls);
     }
 
     /**
