@@ -224,10 +224,19 @@ final class SlotSpike {
 
     /** One slot: where its spike leaves b's side {@code side} (P), its tip T, and a's vertices it is matched to. */
     private record Slot(int side, Coordinate p, Coordinate t, int mouthStart, int endWall, int mouthEnd,
-            boolean corner) {
+            boolean corner, Bend bend) {
         Slot(int side, Coordinate p, Coordinate t, int mouthStart, int endWall, int mouthEnd) {
-            this(side, p, t, mouthStart, endWall, mouthEnd, false);
+            this(side, p, t, mouthStart, endWall, mouthEnd, false, null);
         }
+
+        /** The spike's length: out to T (through its bend). */
+        double length() {
+            return bend == null ? p.distance(t) : p.distance(bend.c()) + bend.c().distance(t);
+        }
+    }
+
+    /** Where a bent slot's spike turns, C, and the vertices of a where its walls turn (left, then right). */
+    private record Bend(Coordinate c, int left, int right) {
     }
 
     /**
@@ -368,7 +377,7 @@ final class SlotSpike {
         if (!part.buffer(tol).covers(spike)) {
             return null;
         }
-        return corner >= 0 ? new Slot(side, p, t, first, end, m2, true) : new Slot(side, p, t, m1, end, m2);
+        return corner >= 0 ? new Slot(side, p, t, first, end, m2, true, null) : new Slot(side, p, t, m1, end, m2);
     }
 
     /** The one corner of b on the part's boundary off a's ring (where b's mouth bends), or −1. */
@@ -426,9 +435,12 @@ final class SlotSpike {
             covering = covering != null ? covering : part.buffer(tol);
             toA = toA != null ? toA : new IndexedFacetDistance(f.createLinearRing(closed(a)));
             Slot c = widest(f, a, b, k, u, tol, covering, toA, walls);
-            if (c != null && c.p().distance(c.t()) > bestLength) {
+            if (c == null && walls < WALLS) {
+                c = bent(f, a, b, k, u, tol, covering, walls);
+            }
+            if (c != null && c.length() > bestLength) {
                 best = c;
-                bestLength = c.p().distance(c.t());
+                bestLength = c.length();
             }
         }
         return best;
@@ -494,6 +506,91 @@ final class SlotSpike {
             }
         }
         return best;
+    }
+
+    /**
+     * The slot with end wall k of a shell's notch that bends once on its way in, or null: its walls run back from
+     * the end wall along u (within {@code walls}, through jogs) to corners where both turn the same way, onto an
+     * outer leg whose walls are parallel (within {@code walls}) and run to b's ring. The spike runs from T along
+     * the inner leg's centre line to C, where that meets the outer leg's centre line, and on along it to P on b's
+     * ring; the outer leg's line is square to b's side there (within {@link #SQUARE}, else turned square if
+     * within {@link #STRAIGHT}, the inner leg's turned with it, so the spike keeps a's angle at the bend). C is
+     * matched to the walls' corners. The spike must run inside the part, longer than {@value #ASPECT} × the
+     * wider leg's width.
+     */
+    private static Slot bent(GeometryFactory f, Coordinate[] a, Coordinate[] b, int k, double[] u, double tol,
+            Geometry covering, double walls) {
+        int n = a.length;
+        int k1 = (k + 1) % n;
+        Coordinate t = mid(a[k], a[k1]);
+        double jog = a[k].distance(a[k1]) / 4;
+        int cl = wallEnd(a, k, -1, t, u, Double.POSITIVE_INFINITY, jog, walls);
+        int cr = wallEnd(a, k1, 1, t, u, Double.POSITIVE_INFINITY, jog, walls);
+        if (cl < 0 || cr < 0 || cl == cr) {
+            return null;
+        }
+        double[] l1 = wallBeside(a, cl, -1, jog);
+        double[] r1 = wallBeside(a, cr, 1, jog);
+        if (-l1[0] * r1[0] - l1[1] * r1[1] < Math.cos(Math.toRadians(walls))) {
+            return null; // the outer leg's walls (both run towards the mouth) are not parallel
+        }
+        double[] u1 = unit(new Coordinate(0, 0), new Coordinate(r1[0] - l1[0], r1[1] - l1[1]));
+        double[] v1 = squareTo(b, centre(a[cl], a[cr], t, u, u1), u1);
+        if (v1 == null) {
+            return null;
+        }
+        // the inner leg's line turned as the outer one was, so the spike's angle at C is a's
+        double cos = u1[0] * v1[0] + u1[1] * v1[1];
+        double sin = u1[0] * v1[1] - u1[1] * v1[0];
+        double[] v = {u[0] * cos - u[1] * sin, u[0] * sin + u[1] * cos};
+        Coordinate c = centre(a[cl], a[cr], t, v, v1);
+        double[] hit = {Double.POSITIVE_INFINITY, -1};
+        if (c == null || (c.x - t.x) * v[0] + (c.y - t.y) * v[1] <= 0 || ray(b, c, v1, hit) < 0) {
+            return null;
+        }
+        int side = (int) hit[1];
+        Coordinate p = new Coordinate(c.x + hit[0] * v1[0], c.y + hit[0] * v1[1]);
+        int left = wallEnd(a, cl, -1, c, v1, hit[0], jog, walls);
+        int right = wallEnd(a, cr, 1, c, v1, hit[0], jog, walls);
+        double inner = c.distance(t);
+        double width = 2 * Math.max(Math.max(halfWidth(a, cl, k, t, v, inner), halfWidth(a, k1, cr, t, v, inner)),
+                Math.max(halfWidth(a, left, cl, c, v1, hit[0]), halfWidth(a, cr, right, c, v1, hit[0])));
+        if (left < 0 || right < 0 || left == right || !(inner + hit[0] > ASPECT * width)
+                || p.distance(b[side]) <= tol || p.distance(b[(side + 1) % b.length]) <= tol
+                || !covering.covers(f.createLineString(new Coordinate[] {p, c, t}))) {
+            return null;
+        }
+        return new Slot(side, p, t, left, k, right, false, new Bend(c, cl, cr));
+    }
+
+    /**
+     * Where the line from t along u meets the centre line (direction d) between parallel walls through wl and wr,
+     * or null when u runs along it.
+     */
+    private static Coordinate centre(Coordinate wl, Coordinate wr, Coordinate t, double[] u, double[] d) {
+        double[] nrm = {-d[1], d[0]};
+        double off = ((wl.x - t.x) * nrm[0] + (wl.y - t.y) * nrm[1] + (wr.x - t.x) * nrm[0]
+                + (wr.y - t.y) * nrm[1]) / 2;
+        double across = u[0] * nrm[0] + u[1] * nrm[1];
+        return Math.abs(across) < 1e-9 ? null : new Coordinate(t.x + off / across * u[0], t.y + off / across * u[1]);
+    }
+
+    /**
+     * The direction from c along u, or square to the side of b that it meets if that is within {@link #STRAIGHT} of
+     * it and u is not within {@link #SQUARE}; null when it meets no side or is farther from square.
+     */
+    private static double[] squareTo(Coordinate[] b, Coordinate c, double[] u) {
+        double[] hit = {Double.POSITIVE_INFINITY, -1};
+        if (c == null || ray(b, c, u, hit) < 0) {
+            return null;
+        }
+        int side = (int) hit[1];
+        double[] d = unit(b[side], b[(side + 1) % b.length]);
+        if (square(u, d)) {
+            return u;
+        }
+        double[] v = {d[1], -d[0]}; // out of b (counter-clockwise: b's inside is on the left)
+        return v[0] * u[0] + v[1] * u[1] >= Math.cos(Math.toRadians(STRAIGHT)) ? v : null;
     }
 
     /**
@@ -623,8 +720,11 @@ final class SlotSpike {
         return most;
     }
 
-    /** Lowers hit {distance, side} to the nearest side of the ring the ray q + s·u (s &gt; 0) crosses. */
-    private static void ray(Coordinate[] ring, Coordinate q, double[] u, double[] hit) {
+    /**
+     * Lowers hit {distance, side} to the nearest side of the ring the ray q + s·u (s &gt; 0) crosses; returns the
+     * side hit (−1 when none).
+     */
+    private static int ray(Coordinate[] ring, Coordinate q, double[] u, double[] hit) {
         for (int i = 0; i < ring.length; i++) {
             Coordinate s = ring[i];
             Coordinate e = ring[(i + 1) % ring.length];
@@ -643,6 +743,7 @@ final class SlotSpike {
                 hit[1] = i;
             }
         }
+        return (int) hit[1];
     }
 
     private static Coordinate mid(Coordinate s, Coordinate e) {
@@ -739,6 +840,16 @@ final class SlotSpike {
                     continue;
                 }
                 int at = out.size();
+                Bend bend = slot.bend();
+                if (bend != null) {
+                    // out through C to T and back through C, C matched to the corners of a's walls
+                    out.addAll(List.of(slot.p().copy(), bend.c().copy(), slot.t().copy(), bend.c().copy(),
+                            slot.p().copy()));
+                    forced.addAll(List.of(slot.mouthStart(), bend.left(), slot.endWall(), bend.right(),
+                            slot.mouthEnd()));
+                    walls[s] = new int[] {at, at + 2, at + 2, at + 4, 1};
+                    continue;
+                }
                 out.add(slot.p().copy());
                 out.add(slot.t().copy());
                 out.add(slot.p().copy());
