@@ -443,6 +443,102 @@ final class SlotSpike {
                 bestLength = c.length();
             }
         }
+        if (best == null && walls < WALLS) {
+            best = byRaggedEnd(f, part, a, b, offB, tol, near);
+        }
+        return best;
+    }
+
+    /**
+     * The slot with each wall ending at its last vertex short of the mouth where its next one lies farther than
+     * {@code beyond} past it (a wall that runs straight on along b's next side: the vertex past the mouth is far
+     * along that side, and the spike's P matched to it would pull b's corner along).
+     */
+    private static Slot shortWalls(Coordinate[] a, Coordinate[] b, Slot s, double[] v, double beyond) {
+        if (s == null) {
+            return null;
+        }
+        int n = a.length;
+        int left = s.mouthStart();
+        int right = s.mouthEnd();
+        double mouth = (s.p().x - s.t().x) * v[0] + (s.p().y - s.t().y) * v[1];
+        if ((a[left].x - s.t().x) * v[0] + (a[left].y - s.t().y) * v[1] > mouth + beyond) {
+            left = (left + 1) % n;
+        }
+        if ((a[right].x - s.t().x) * v[0] + (a[right].y - s.t().y) * v[1] > mouth + beyond) {
+            right = (right - 1 + n) % n;
+        }
+        if (left == s.endWall() || right == (s.endWall() + 1) % n) {
+            return null;
+        }
+        if (left != s.mouthStart() && right == s.mouthEnd()) {
+            // the left wall runs on along b's side before P: the spike starts at that corner of b (matched to the
+            // wall's last vertex), so b's ring turns from that side straight into the spike as a's wall does
+            return new Slot(s.side(), b[s.side()], s.t(), left, s.endWall(), right, true, null);
+        }
+        return new Slot(s.side(), s.p(), s.t(), left, s.endWall(), right);
+    }
+
+    /** The most sides a ragged end wall ({@link #byRaggedEnd}) may have. */
+    static final int RAGGED = 12;
+
+    /**
+     * How far each wall of a shell's notch with a ragged end may turn from its spike, which runs square to b's side
+     * (degrees); one of them must be within {@link #STRAIGHT}.
+     */
+    static final double LOOSE = 8;
+
+    /**
+     * The longest shell's notch in this part whose end wall is ragged (a chain of 2 to {@value #RAGGED} sides of a
+     * off b, from k to k2, whose length is at most 2.5 × the distance across it: no long wall inside), or null. The
+     * walls beside it (past jogs) run back to b's ring each within {@value #LOOSE}° of square to b's side there, one
+     * within {@value #STRAIGHT}° (a's notch with walls a few degrees off parallel, 417551092); the spike runs from
+     * the chain's middle T, square to b's side, inside the part; T is matched to k.
+     */
+    private static Slot byRaggedEnd(GeometryFactory f, Polygon part, Coordinate[] a, Coordinate[] b, boolean[] offB,
+            double tol, org.locationtech.jts.geom.Envelope near) {
+        int n = a.length;
+        Slot best = null;
+        Geometry covering = null;
+        double cosLoose = Math.cos(Math.toRadians(LOOSE));
+        for (int k = 0; k < n; k++) {
+            double chain = 0;
+            for (int m = 1; m <= RAGGED && m < n / 2; m++) {
+                int k2 = (k + m) % n;
+                int prev = (k2 - 1 + n) % n;
+                if (!offB[prev] || !offB[k2] || !near.contains(a[k2])) {
+                    break;
+                }
+                chain += a[prev].distance(a[k2]);
+                double span = a[k].distance(a[k2]);
+                if (m < 2 || chain > 2.5 * span) {
+                    continue;
+                }
+                double[] in = wallBeside(a, k, -1, span / 4);
+                double[] out = wallBeside(a, k2, 1, span / 4);
+                if (in[0] * -out[0] + in[1] * -out[1] < Math.cos(Math.toRadians(2 * LOOSE))) {
+                    continue; // cheapest first
+                }
+                double[] u = unit(new Coordinate(0, 0), new Coordinate(out[0] - in[0], out[1] - in[1]));
+                double[] hit = {Double.POSITIVE_INFINITY, -1};
+                if (ray(b, mid(a[k], a[k2]), u, hit) < 0) {
+                    continue;
+                }
+                double[] d = unit(b[(int) hit[1]], b[((int) hit[1] + 1) % b.length]);
+                double[] v = {d[1], -d[0]}; // out of b
+                double l = -(v[0] * in[0] + v[1] * in[1]);
+                double r = v[0] * out[0] + v[1] * out[1];
+                if (Math.min(l, r) < cosLoose || Math.max(l, r) < Math.cos(Math.toRadians(STRAIGHT))) {
+                    continue;
+                }
+                covering = covering != null ? covering : part.buffer(tol);
+                Slot c = shortWalls(a, b, along(a, b, k, k2, v, tol, LOOSE), v, span / 4);
+                if (c != null && (best == null || c.length() > best.length())
+                        && covering.covers(f.createLineString(new Coordinate[] {c.p(), c.t()}))) {
+                    best = c;
+                }
+            }
+        }
         return best;
     }
 
@@ -617,7 +713,11 @@ final class SlotSpike {
      * side, the walls reach it and it is longer than {@value #ASPECT} widths (not yet checked to run inside the part).
      */
     private static Slot along(Coordinate[] a, Coordinate[] b, int k, double[] u, double tol, double walls) {
-        int k1 = (k + 1) % a.length;
+        return along(a, b, k, (k + 1) % a.length, u, tol, walls);
+    }
+
+    /** {@link #along(Coordinate[], Coordinate[], int, double[], double, double)} for an end wall from k to k1. */
+    private static Slot along(Coordinate[] a, Coordinate[] b, int k, int k1, double[] u, double tol, double walls) {
         Coordinate t = mid(a[k], a[k1]);
         double[] hit = {Double.POSITIVE_INFINITY, -1};
         ray(b, t, u, hit);
