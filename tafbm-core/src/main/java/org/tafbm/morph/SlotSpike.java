@@ -450,6 +450,30 @@ final class SlotSpike {
     }
 
     /**
+     * A cheap first test that the spike from p to t runs in b − a: t lies outside a and no side of a crosses it
+     * properly (the part's covering then usually holds; it is still tested).
+     */
+    private static boolean clearOf(Coordinate[] a, Coordinate p, Coordinate t) {
+        int n = a.length;
+        if (org.locationtech.jts.algorithm.RayCrossingCounter.locatePointInRing(t, closed(a))
+                != org.locationtech.jts.geom.Location.EXTERIOR) {
+            return false;
+        }
+        for (int i = 0; i < n; i++) {
+            Coordinate s = a[i];
+            Coordinate e = a[(i + 1) % n];
+            int o1 = org.locationtech.jts.algorithm.Orientation.index(p, t, s);
+            int o2 = org.locationtech.jts.algorithm.Orientation.index(p, t, e);
+            int o3 = org.locationtech.jts.algorithm.Orientation.index(s, e, p);
+            int o4 = org.locationtech.jts.algorithm.Orientation.index(s, e, t);
+            if (o1 * o2 < 0 && o3 * o4 < 0) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /**
      * The slot with each wall ending at its last vertex short of the mouth where its next one lies farther than
      * {@code beyond} past it (a wall that runs straight on along b's next side: the vertex past the mouth is far
      * along that side, and the spike's P matched to it would pull b's corner along).
@@ -498,8 +522,7 @@ final class SlotSpike {
     private static Slot byRaggedEnd(GeometryFactory f, Polygon part, Coordinate[] a, Coordinate[] b, boolean[] offB,
             double tol, org.locationtech.jts.geom.Envelope near) {
         int n = a.length;
-        Slot best = null;
-        Geometry covering = null;
+        List<Slot> found = new ArrayList<>();
         double cosLoose = Math.cos(Math.toRadians(LOOSE));
         for (int k = 0; k < n; k++) {
             double chain = 0;
@@ -521,7 +544,9 @@ final class SlotSpike {
                 }
                 double[] u = unit(new Coordinate(0, 0), new Coordinate(out[0] - in[0], out[1] - in[1]));
                 double[] hit = {Double.POSITIVE_INFINITY, -1};
-                if (ray(b, mid(a[k], a[k2]), u, hit) < 0) {
+                if (Math.abs((a[k2].x - a[k].x) * u[0] + (a[k2].y - a[k].y) * u[1]) > span / 2
+                        || ray(b, mid(a[k], a[k2]), u, hit) < 0) {
+                    // the chain runs across the slot (within 60° of square to its walls), not along a wall
                     continue;
                 }
                 double[] d = unit(b[(int) hit[1]], b[((int) hit[1] + 1) % b.length]);
@@ -531,15 +556,21 @@ final class SlotSpike {
                 if (Math.min(l, r) < cosLoose || Math.max(l, r) < Math.cos(Math.toRadians(STRAIGHT))) {
                     continue;
                 }
-                covering = covering != null ? covering : part.buffer(tol);
                 Slot c = shortWalls(a, b, along(a, b, k, k2, v, tol, LOOSE), v, span / 4);
-                if (c != null && (best == null || c.length() > best.length())
-                        && covering.covers(f.createLineString(new Coordinate[] {c.p(), c.t()}))) {
-                    best = c;
+                if (c != null && clearOf(a, c.p(), c.t())) {
+                    found.add(c);
                 }
             }
         }
-        return best;
+        // the longest whose spike runs inside the part (the costly test last, longest first)
+        found.sort(Comparator.comparingDouble(Slot::length).reversed());
+        Geometry covering = found.isEmpty() ? null : part.buffer(tol);
+        for (Slot c : found) {
+            if (covering.covers(f.createLineString(new Coordinate[] {c.p(), c.t()}))) {
+                return c;
+            }
+        }
+        return null;
     }
 
     /**
