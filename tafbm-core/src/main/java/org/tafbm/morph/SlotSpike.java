@@ -450,13 +450,13 @@ final class SlotSpike {
     }
 
     /**
-     * A cheap first test that the spike from p to t runs in b − a: t lies outside a and no side of a crosses it
-     * properly (the part's covering then usually holds; it is still tested).
+     * A cheap first test that the spike from p to t runs in b − a: t does not lie inside a and no side of a crosses
+     * it properly (the part's covering then usually holds; it is still tested).
      */
     private static boolean clearOf(Coordinate[] a, Coordinate p, Coordinate t) {
         int n = a.length;
         if (org.locationtech.jts.algorithm.RayCrossingCounter.locatePointInRing(t, closed(a))
-                != org.locationtech.jts.geom.Location.EXTERIOR) {
+                == org.locationtech.jts.geom.Location.INTERIOR) {
             return false;
         }
         for (int i = 0; i < n; i++) {
@@ -609,8 +609,8 @@ final class SlotSpike {
         if (walls < WALLS) {
             // else square to b's side where u meets it: a's walls, within STRAIGHT of it, turn as b's sides do
             Slot square = squareToB(a, b, k, u, tol, walls);
-            return square != null && covering.covers(f.createLineString(new Coordinate[] {square.p(), square.t()}))
-                    ? square : null;
+            return square != null && clearOf(a, square.p(), square.t())
+                    && covering.covers(f.createLineString(new Coordinate[] {square.p(), square.t()})) ? square : null;
         }
         Slot best = null;
         double clearance = -1;
@@ -684,6 +684,7 @@ final class SlotSpike {
                 Math.max(halfWidth(a, left, cl, c, v1, hit[0]), halfWidth(a, cr, right, c, v1, hit[0])));
         if (left < 0 || right < 0 || left == right || !(inner + hit[0] > ASPECT * width)
                 || p.distance(b[side]) <= tol || p.distance(b[(side + 1) % b.length]) <= tol
+                || !clearOf(a, p, c) || !clearOf(a, c, t)
                 || !covering.covers(f.createLineString(new Coordinate[] {p, c, t}))) {
             return null;
         }
