@@ -36,7 +36,13 @@ import org.tafbm.construction.RingPlan;
  * than a quarter of the end wall) until b's ring crosses the centre line at P, the centre line turned by up to
  * {@link #WALLS} to keep farthest from a's walls (through the narrowest place of walls that jog); a shell's notch so
  * found has walls within {@value #STRAIGHT}° of its centre line and that line within {@value #SQUARE}° of square to
- * b's side at P (so its walls turn as b's sides do and keep their right angles). Either way its length |PT| must
+ * b's side at P, else turned square to it if within {@value #STRAIGHT}° (so its walls turn as b's sides do and keep
+ * their right angles); the walls beside the end wall are found past up to {@value #JOGS} jogs at its corners. A
+ * shell's notch whose walls both turn the same way on their way in (a notch that bends once) gets a spike with one
+ * bend C, where the inner leg's centre line meets the outer one's, C matched to the walls' corners; one whose end
+ * wall is a ragged chain of up to {@value #RAGGED} sides gets a spike square to b's side with walls within
+ * {@value #LOOSE}° of it (one within {@value #STRAIGHT}°), neither running on far along b's side past the mouth.
+ * Either way its length |PT| must
  * exceed {@value #ASPECT} × its width (area / length, or twice the walls' largest distance from the centre line),
  * its mouth must be narrower than its length / {@value #MOUTH} (so a sliver along a whole side of b is no slot),
  * PT must run inside it, and P must lie inside a side of b, except where b's mouth bends at one corner of b off a's
@@ -60,7 +66,8 @@ final class SlotSpike {
 
     /**
      * b's ring with the spikes of a's slots, the split points they force, and per spike its ring indices {P, T, T,
-     * P', mergeP} (the two walls P→T and T→P'; mergeP 0 when P is a corner of b, 1 when inside a side).
+     * P', mergeP} (the two walls P→T and T→P'; mergeP 0 when P is a corner of b, 1 when inside a side; a bent spike
+     * has its bend C between P and T and again between T and P').
      *
      * @param ring b's ring with the spikes (open, counter-clockwise)
      * @param forced per vertex of ring, the vertex of a its split point is given at, else −1
@@ -474,33 +481,21 @@ final class SlotSpike {
     }
 
     /**
-     * The slot with each wall ending at its last vertex short of the mouth where its next one lies farther than
-     * {@code beyond} past it (a wall that runs straight on along b's next side: the vertex past the mouth is far
-     * along that side, and the spike's P matched to it would pull b's corner along).
+     * The slot, or null when a wall's vertex past the mouth lies farther than {@code beyond} past it: a wall that
+     * runs on along b's next side, whose vertex past the mouth is far along that side (matched to P it would pull
+     * b's corner along; matched to its vertex short of the mouth instead, the jogs there fold against b's side).
      */
-    private static Slot shortWalls(Coordinate[] a, Coordinate[] b, Slot s, double[] v, double beyond) {
+    private static Slot wallsEndAtMouth(Coordinate[] a, Slot s, double[] v, double beyond) {
         if (s == null) {
             return null;
         }
-        int n = a.length;
-        int left = s.mouthStart();
-        int right = s.mouthEnd();
         double mouth = (s.p().x - s.t().x) * v[0] + (s.p().y - s.t().y) * v[1];
-        if ((a[left].x - s.t().x) * v[0] + (a[left].y - s.t().y) * v[1] > mouth + beyond) {
-            left = (left + 1) % n;
+        for (int i : new int[] {s.mouthStart(), s.mouthEnd()}) {
+            if ((a[i].x - s.t().x) * v[0] + (a[i].y - s.t().y) * v[1] > mouth + beyond) {
+                return null;
+            }
         }
-        if ((a[right].x - s.t().x) * v[0] + (a[right].y - s.t().y) * v[1] > mouth + beyond) {
-            right = (right - 1 + n) % n;
-        }
-        if (left == s.endWall() || right == (s.endWall() + 1) % n) {
-            return null;
-        }
-        if (left != s.mouthStart() && right == s.mouthEnd()) {
-            // the left wall runs on along b's side before P: the spike starts at that corner of b (matched to the
-            // wall's last vertex), so b's ring turns from that side straight into the spike as a's wall does
-            return new Slot(s.side(), b[s.side()], s.t(), left, s.endWall(), right, true, null);
-        }
-        return new Slot(s.side(), s.p(), s.t(), left, s.endWall(), right);
+        return s;
     }
 
     /** The most sides a ragged end wall ({@link #byRaggedEnd}) may have. */
@@ -517,7 +512,8 @@ final class SlotSpike {
      * off b, from k to k2, whose length is at most 2.5 × the distance across it: no long wall inside), or null. The
      * walls beside it (past jogs) run back to b's ring each within {@value #LOOSE}° of square to b's side there, one
      * within {@value #STRAIGHT}° (a's notch with walls a few degrees off parallel, 417551092); the spike runs from
-     * the chain's middle T, square to b's side, inside the part; T is matched to k.
+     * the chain's middle T, square to b's side, inside the part; T is matched to k. A wall that runs on far along
+     * b's side past the mouth ({@link #wallsEndAtMouth}) is not a slot's.
      */
     private static Slot byRaggedEnd(GeometryFactory f, Polygon part, Coordinate[] a, Coordinate[] b, boolean[] offB,
             double tol, org.locationtech.jts.geom.Envelope near) {
@@ -556,7 +552,7 @@ final class SlotSpike {
                 if (Math.min(l, r) < cosLoose || Math.max(l, r) < Math.cos(Math.toRadians(STRAIGHT))) {
                     continue;
                 }
-                Slot c = shortWalls(a, b, along(a, b, k, k2, v, tol, LOOSE), v, span / 4);
+                Slot c = wallsEndAtMouth(a, along(a, b, k, k2, v, tol, LOOSE), v, span / 4);
                 if (c != null && clearOf(a, c.p(), c.t())) {
                     found.add(c);
                 }

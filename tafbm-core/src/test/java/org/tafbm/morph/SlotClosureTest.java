@@ -4,10 +4,12 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import org.junit.jupiter.api.Test;
 import org.locationtech.jts.algorithm.distance.DiscreteHausdorffDistance;
+import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.Polygon;
 import org.locationtech.jts.geom.util.AffineTransformation;
 import org.locationtech.jts.operation.valid.IsValidOp;
+import org.tafbm.internal.Rings;
 import org.tafbm.testdata.NlsPairs;
 import org.tafbm.testdata.Shapes;
 
@@ -125,6 +127,101 @@ class SlotClosureTest {
         // walls up to 3° from the centre line: 1.79 -> 1.01
         NlsPairs.Pair r = NlsPairs.byId("417554605");
         assertThat(worstStepRatio(r.detailed(), r.generalized())).isLessThan(1.5);
+    }
+
+    /**
+     * NLS 416820296: a 9 m wide notch runs 9 m east from a's west wall, then turns north 22 m between walls 11 m
+     * apart, so no straight spike runs inside it. Its spike bends once, where the legs' centre lines meet, the bend
+     * matched to the walls' corners; shortened along its length the notch moved 4.09 × 0.01 × Hausdorff(a, b) per
+     * step (at g = 0.99, the set's worst), closed across its width 2.63 (what is left there is elsewhere).
+     */
+    @Test
+    void aNotchThatBendsOnItsWayInClosesAcrossItsWidthWithABentSpike() {
+        NlsPairs.Pair p = NlsPairs.byId("416820296");
+        SlotSpike.Spiked s = spikes(p);
+        int[] bent = null;
+        for (int[] w : s.walls()) {
+            bent = w[1] - w[0] == 2 ? w : bent; // P, C, T, C, P: the bend between P and T
+        }
+        assertThat(bent).as("a bent spike").isNotNull();
+        Coordinate c = s.ring()[bent[0] + 1];
+        assertThat(s.ring()[bent[3] - 1].equals2D(c)).isTrue();
+        Coordinate t = s.ring()[bent[1]];
+        Coordinate pp = s.ring()[bent[0]];
+        // the legs meet at close to a right angle, as a's walls do
+        double cos = ((pp.x - c.x) * (t.x - c.x) + (pp.y - c.y) * (t.y - c.y)) / (pp.distance(c) * t.distance(c));
+        assertThat(Math.abs(cos)).isLessThan(Math.sin(Math.toRadians(5)));
+        assertThat(worstStepRatio(p.detailed(), p.generalized())).isLessThan(2.7);
+        // half-way the notch is still open at its end and at its bend (shortened, its end would be half-way in)
+        Polygon half = MORPHER.plan(p.detailed(), p.generalized()).at(0.5);
+        assertThat(half.intersects(NlsPairs.FACTORY.createPoint(towards(t, c, 1)))).isFalse();
+        assertThat(half.intersects(NlsPairs.FACTORY.createPoint(c))).isFalse();
+    }
+
+    /**
+     * NLS 416821229: a's U-notch, 12 m wide and 19 m deep, whose end wall has 1-2 m jogs at both corners and whose
+     * walls are 1.5° off square to b's side. The walls beside the end wall are found past the jogs and the spike
+     * runs square to b's side: 3.71 → 1.36.
+     */
+    @Test
+    void aNotchWithJogsAtItsEndWallsCornersClosesAcrossItsWidth() {
+        NlsPairs.Pair p = NlsPairs.byId("416821229");
+        SlotSpike.Spiked s = spikes(p);
+        assertThat(s.walls().length).isEqualTo(1);
+        int[] w = s.walls()[0];
+        assertSquareToB(s.ring(), w);
+        Coordinate pp = s.ring()[w[0]];
+        Coordinate t = s.ring()[w[1]];
+        assertThat(worstStepRatio(p.detailed(), p.generalized())).isLessThan(1.5);
+        Polygon half = MORPHER.plan(p.detailed(), p.generalized()).at(0.5);
+        assertThat(half.intersects(NlsPairs.FACTORY.createPoint(towards(t, pp, 1)))).isFalse();
+    }
+
+    /**
+     * NLS 417551092: a's notch, 11 m wide and 17 m deep, has a ragged end wall (11 sides, a tooth below it) and
+     * walls 6° off parallel. Its spike runs from the middle of the chain, square to b's side: 3.54 → 2.01.
+     */
+    @Test
+    void aNotchWithARaggedEndWallClosesAcrossItsWidth() {
+        NlsPairs.Pair p = NlsPairs.byId("417551092");
+        SlotSpike.Spiked s = spikes(p);
+        assertThat(s.walls().length).isEqualTo(1);
+        int[] w = s.walls()[0];
+        assertSquareToB(s.ring(), w);
+        Coordinate pp = s.ring()[w[0]];
+        Coordinate t = s.ring()[w[1]];
+        // the tip lies off a's ring, in the notch, within a metre of its ragged end
+        assertThat(p.detailed().contains(NlsPairs.FACTORY.createPoint(t))).isFalse();
+        assertThat(p.detailed().getExteriorRing().distance(NlsPairs.FACTORY.createPoint(t))).isBetween(0.01, 1.0);
+        assertThat(worstStepRatio(p.detailed(), p.generalized())).isLessThan(2.1);
+        Polygon half = MORPHER.plan(p.detailed(), p.generalized()).at(0.5);
+        assertThat(half.intersects(NlsPairs.FACTORY.createPoint(towards(t, pp, 1)))).isFalse();
+    }
+
+    /** The spike w of the ring runs square to b's side (its neighbours before P and after P' lie on that side). */
+    private static void assertSquareToB(Coordinate[] ring, int[] w) {
+        int n = ring.length;
+        Coordinate pp = ring[w[0]];
+        Coordinate t = ring[w[1]];
+        Coordinate before = ring[(w[0] - 1 + n) % n];
+        Coordinate after = ring[(w[3] + 1) % n];
+        double cos = ((t.x - pp.x) * (after.x - before.x) + (t.y - pp.y) * (after.y - before.y))
+                / (t.distance(pp) * after.distance(before));
+        assertThat(Math.abs(cos)).isLessThan(1e-9);
+    }
+
+    /** The spikes SlotSpike finds for the pair's shells. */
+    private static SlotSpike.Spiked spikes(NlsPairs.Pair p) {
+        SlotSpike.Spiked s = SlotSpike.of(NlsPairs.FACTORY, Rings.cleanCcw(p.detailed().getExteriorRing()),
+                Rings.cleanCcw(p.generalized().getExteriorRing()), false);
+        assertThat(s).isNotNull();
+        return s;
+    }
+
+    /** The point d metres from s towards e. */
+    private static Coordinate towards(Coordinate s, Coordinate e, double d) {
+        double l = s.distance(e);
+        return new Coordinate(s.x + d * (e.x - s.x) / l, s.y + d * (e.y - s.y) / l);
     }
 
     /** NLS -2056195325: a 6 m slot in the west wall of a small building (3.49 before, 1.00 now). */

@@ -230,13 +230,14 @@ class TafbmRealDataTest {
     private static final double SPACING = 1.0;
 
     /**
-     * The largest jump measured on the NLS set, as a multiple of 0.01 × Hausdorff(a, b): 4.09 on 416820296 at g = 0.99
-     * (a notch that bends on its way in, so no straight spike runs inside it and it is shortened along its length;
-     * see TafbmMorpher's known limits), then 3.71 on 416821229; issue 12 asks for 3. Slots closed across their width
+     * The largest jump measured on the NLS set, as a multiple of 0.01 × Hausdorff(a, b): 2.98 (2.975) on 416819772
+     * at g = 0, then 2.63 on 416820296 at g = 0.99; issue 12 asks for 3. Slots closed across their width
      * (SlotSpike): 416821371 7.87 to 1.77, 416819820 7.82 to 1.91, 416819422 5.30 to 1.12, 416821340 5.86 to 1.15,
-     * 416821422 4.99 to 2.48, -2056195325 3.49 to 1.00.
+     * 416821422 4.99 to 2.48, -2056195325 3.49 to 1.00; 416820296 4.09 to 2.63 (a notch that bends on its way in:
+     * a spike with one bend), 416821229 3.71 to 1.36 (walls past jogs at the end wall's corners, the spike square
+     * to b's side), 417551092 3.54 to 2.01 (a ragged end wall, walls 6° off parallel).
      */
-    static final double MAX_JUMP_RATIO = 4.09;
+    static final double MAX_JUMP_RATIO = 2.98;
 
     /**
      * No fallbacks on the real set. The four courtyards open in a and closed in b are joined to the shell by a slit
