@@ -89,12 +89,14 @@ final class SlotSpike {
     static final int MAX_VERTICES = 256;
 
     /**
-     * Whether the spiked plan moves less between neighbouring g than the plain one: the largest Hausdorff distance
-     * between the rings at g = k/100 and (k+1)/100 (0 &lt; g &lt; 1, as lines), which a slot shortened along its
-     * length makes its length / 100, and closed across its width its half-width / 100. A spike that makes some other
-     * part of the ring jump is not kept.
+     * Whether the spiked plan moves less between neighbouring g than the plain one, where the plain one moves more than
+     * it must: the largest Hausdorff distance between the rings at g = k/100 and (k+1)/100 (0 &lt; g &lt; 1, as lines),
+     * which a slot shortened along its length makes its length / 100, and closed across its width its half-width /
+     * 100. A spike that makes some other part of the ring jump is not kept; nor is one where the plain plan's largest
+     * step is at most {@code enough} (a spike costs its crack: cut away at g = {@link TafbmPlan#GATE}, it is a step of
+     * the slot's length to an outline measure at coarser steps of g).
      */
-    static boolean steadier(RingPlan spiked, RingPlan plain) {
+    static boolean steadier(RingPlan spiked, RingPlan plain, double enough) {
         Coordinate[][] rs = rings(spiked);
         Coordinate[][] rp = rings(plain);
         if (rs == null) {
@@ -105,7 +107,50 @@ final class SlotSpike {
         }
         double plainStep = largestStep(rp, Double.POSITIVE_INFINITY);
         // the spiked plan's steps are measured only until one reaches the plain plan's largest
-        return largestStep(rs, plainStep) < plainStep;
+        return plainStep > enough && largestStep(rs, plainStep) < plainStep;
+    }
+
+    /**
+     * How much of a step a plain plan may take before a spike is worth its crack: {@value #NEEDED} × 0.01 × the
+     * region Hausdorff distance of the two rings (the largest distance from a point of one ring outside the other's
+     * area to the other ring, sampled at vertices and every 1/128 of the perimeter): below issue 12's goal of 3, as
+     * a ring's line step bounds its region step from above. For holes the region is outside the rings.
+     */
+    static double enough(GeometryFactory f, Coordinate[] a, Coordinate[] b, boolean holes) {
+        Polygon pa = f.createPolygon(closed(a));
+        Polygon pb = f.createPolygon(closed(b));
+        return NEEDED * 0.01 * Math.max(outside(f, a, pb, holes), outside(f, b, pa, holes));
+    }
+
+    /** The share of issue 12's goal (3 × 0.01 × Hausdorff(a, b) per step) the plain plan may use without a spike. */
+    static final double NEEDED = 2.5;
+
+    /**
+     * The largest distance from a point of ring r outside p (inside, for holes) to p's ring (vertices and 128
+     * samples of r).
+     */
+    private static double outside(GeometryFactory f, Coordinate[] r, Polygon p, boolean holes) {
+        org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator in =
+                new org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator(p);
+        IndexedFacetDistance to = new IndexedFacetDistance(p.getExteriorRing());
+        double perimeter = 0;
+        for (int i = 0; i < r.length; i++) {
+            perimeter += r[i].distance(r[(i + 1) % r.length]);
+        }
+        double spacing = perimeter / 128;
+        double most = 0;
+        for (int i = 0; i < r.length; i++) {
+            Coordinate s = r[i];
+            Coordinate e = r[(i + 1) % r.length];
+            int steps = Math.max(1, (int) Math.ceil(s.distance(e) / spacing));
+            for (int k = 0; k < steps; k++) {
+                Coordinate q = new Coordinate(s.x + k * (e.x - s.x) / steps, s.y + k * (e.y - s.y) / steps);
+                if ((in.locate(q) == org.locationtech.jts.geom.Location.EXTERIOR) != holes) {
+                    most = Math.max(most, to.distance(f.createPoint(q)));
+                }
+            }
+        }
+        return most;
     }
 
     /** The plan's rings at g = 1/100 … 99/100, or null where it has none. */
@@ -460,7 +505,12 @@ final class SlotSpike {
      * A cheap first test that the spike from p to t runs in b − a: t does not lie inside a and no side of a crosses
      * it properly (the part's covering then usually holds; it is still tested).
      */
-    private static boolean clearOf(Coordinate[] a, Coordinate p, Coordinate t) {
+    private static boolean clearOf(Coordinate[] a, Coordinate p0, Coordinate t0) {
+        // the spike less a millionth at each end: its ends lie on a's or b's ring, where rounding decides the side
+        double dx = 1e-6 * (t0.x - p0.x);
+        double dy = 1e-6 * (t0.y - p0.y);
+        Coordinate p = new Coordinate(p0.x + dx, p0.y + dy);
+        Coordinate t = new Coordinate(t0.x - dx, t0.y - dy);
         int n = a.length;
         if (org.locationtech.jts.algorithm.RayCrossingCounter.locatePointInRing(t, closed(a))
                 == org.locationtech.jts.geom.Location.INTERIOR) {
@@ -552,7 +602,7 @@ final class SlotSpike {
                 if (Math.min(l, r) < cosLoose || Math.max(l, r) < Math.cos(Math.toRadians(STRAIGHT))) {
                     continue;
                 }
-                Slot c = wallsEndAtMouth(a, along(a, b, k, k2, v, tol, LOOSE), v, span / 4);
+                Slot c = wallsEndAtMouth(a, wallsReach(a, along(a, b, k, k2, v, tol, LOOSE), v), v, span / 4);
                 if (c != null && clearOf(a, c.p(), c.t())) {
                     found.add(c);
                 }
@@ -733,7 +783,24 @@ final class SlotSpike {
         if (v[0] * u[0] + v[1] * u[1] < Math.cos(Math.toRadians(STRAIGHT))) {
             return null;
         }
-        return along(a, b, k, v, tol, walls);
+        return wallsReach(a, along(a, b, k, v, tol, walls), v);
+    }
+
+    /**
+     * The slot, or null when one of its walls ends (turns away) less than half way from its end to its mouth: a step
+     * of a's ring beside a long side, not a slot.
+     */
+    private static Slot wallsReach(Coordinate[] a, Slot s, double[] v) {
+        if (s == null) {
+            return null;
+        }
+        double mouth = (s.p().x - s.t().x) * v[0] + (s.p().y - s.t().y) * v[1];
+        for (int i : new int[] {s.mouthStart(), s.mouthEnd()}) {
+            if ((a[i].x - s.t().x) * v[0] + (a[i].y - s.t().y) * v[1] < mouth / 2) {
+                return null;
+            }
+        }
+        return s;
     }
 
     /**

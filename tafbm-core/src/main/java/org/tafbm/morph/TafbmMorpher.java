@@ -77,7 +77,8 @@ import org.tafbm.matching.SideMatching;
  * through another courtyard (a slit from hole to hole) is not joined. Where the gate has shut (g &lt; GATE), the
  * side that closes it is shorter than GATE times the mouth's width and its direction is not kept. A slot whose
  * spike does not fit or is not kept (the spiked plan folds at a probe, or moves more between neighbouring g than the
- * plain one; rings over 256 vertices are not searched) is shortened along its length as the paper's sides shrink,
+ * plain one, or the plain one's steps stay within 2.5 × 0.01 × Hausdorff(a, b), as a cut-away spike is a jump of
+ * the slot's length to an outline measure at g = 0 → 0.05; rings over 256 vertices are not searched) is shortened along its length as the paper's sides shrink,
  * so its end travels the slot's length while Hausdorff(a, b) sees only its half-width: steps between neighbouring g
  * would reach 4 to 8 × 0.01 × Hausdorff(a, b). Slots are found straight, with one bend (416820296, 4.09 before),
  * with jogs at the end wall's corners (416821229, 3.71) or with a ragged end wall (417551092, 3.54); the worst step
@@ -188,7 +189,7 @@ public final class TafbmMorpher implements MorphStrategy {
             return null; // no plain plan needed to say so
         }
         RingPlan plain = ringPlan(shellA, shellB, null, radius, options.angleTolerance(), anchor, centre, shift);
-        return SlotSpike.steadier(plan, plain) ? new ValidityRepair.ShellMatch(plan, radius, options.angleTolerance(),
+        return SlotSpike.steadier(plan, plain, SlotSpike.enough(f, shellA, shellB, false)) ? new ValidityRepair.ShellMatch(plan, radius, options.angleTolerance(),
                 shift) : null;
     }
 
@@ -230,7 +231,7 @@ public final class TafbmMorpher implements MorphStrategy {
             RingPlan spiked = spikes == null ? null : ringPlan(ca, spikes.ring(), spikes.forced(), radius,
                     options.angleTolerance(), null, centre, shift);
             boolean useSpikes = spiked != null && ValidityRepair.probesValid(spiked, f)
-                    && SlotSpike.steadier(spiked, plan);
+                    && SlotSpike.steadier(spiked, plan, SlotSpike.enough(f, ca, cb, true));
             matched.add(new TafbmPlan.MatchedHole(useSpikes ? spiked : plan, Rings.closed(ca, false),
                     Rings.closed(cb, false), useSpikes ? spikes.cuts(spiked) : new int[0][]));
         }

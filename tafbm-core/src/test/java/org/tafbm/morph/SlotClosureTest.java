@@ -113,27 +113,33 @@ class SlotClosureTest {
     }
 
     /**
-     * NLS 417596872 and 744728091: a 17 m and a 15 m notch that b fills, in parts of b − a that run on along a's
-     * other sides (a sliver beside the mouth), so they are found from their end walls, as a courtyard's arm is; the
-     * spike runs along the walls and square to b's side. 2.45 → 1.76 and 2.03 → 1.04 (shortened along their length
-     * before).
+     * NLS 417596872, 744728091 and 417554605: a 17 m, a 15 m and a 12 m notch that b fills, in parts of b − a that
+     * run on along a's other sides (a sliver beside the mouth), so they are found from their end walls, as a
+     * courtyard's arm is; the spike runs along the walls and square to b's side. Shortened along their length they
+     * step 2.45, 2.03 and 1.79 × 0.01 × Hausdorff(a, b) (1.76, 1.04 and 1.01 closed across their width): within
+     * issue 12's goal of 3, so the spike is not worth the crack it leaves to an outline measure at g = 0 → 0.05
+     * ({@link SlotSpike#steadier}) and the plain plan is kept.
      */
     @Test
     void aNotchInALargerPartOfBMinusAIsFoundFromItsEndWall() {
-        NlsPairs.Pair p = NlsPairs.byId("417596872");
-        assertThat(worstStepRatio(p.detailed(), p.generalized())).isLessThan(2);
-        NlsPairs.Pair q = NlsPairs.byId("744728091");
-        assertThat(worstStepRatio(q.detailed(), q.generalized())).isLessThan(1.5);
-        // walls up to 3° from the centre line: 1.79 -> 1.01
-        NlsPairs.Pair r = NlsPairs.byId("417554605");
-        assertThat(worstStepRatio(r.detailed(), r.generalized())).isLessThan(1.5);
+        for (String id : new String[] {"417596872", "744728091", "417554605"}) {
+            NlsPairs.Pair p = NlsPairs.byId(id);
+            SlotSpike.Spiked s = spikes(p);
+            assertThat(s.walls().length).as(id).isEqualTo(1);
+            assertThat(worstStepRatio(p.detailed(), p.generalized())).as(id).isLessThan(2.5);
+            // shortened, not spiked: half-way, the notch's end has filled in (closed across its width, it is open)
+            Coordinate t = s.ring()[s.walls()[0][1]];
+            Coordinate pp = s.ring()[s.walls()[0][0]];
+            Polygon half = MORPHER.plan(p.detailed(), p.generalized()).at(0.5);
+            assertThat(half.intersects(NlsPairs.FACTORY.createPoint(towards(t, pp, 1)))).as(id).isTrue();
+        }
     }
 
     /**
      * NLS 416820296: a 9 m wide notch runs 9 m east from a's west wall, then turns north 22 m between walls 11 m
      * apart, so no straight spike runs inside it. Its spike bends once, where the legs' centre lines meet, the bend
      * matched to the walls' corners; shortened along its length the notch moved 4.09 × 0.01 × Hausdorff(a, b) per
-     * step (at g = 0.99, the set's worst), closed across its width 2.63 (what is left there is elsewhere).
+     * step (at g = 0.99, the set's worst), closed across its width 2.57 (what is left there is elsewhere).
      */
     @Test
     void aNotchThatBendsOnItsWayInClosesAcrossItsWidthWithABentSpike() {

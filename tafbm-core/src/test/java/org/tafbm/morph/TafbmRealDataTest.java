@@ -231,9 +231,9 @@ class TafbmRealDataTest {
 
     /**
      * The largest jump measured on the NLS set, as a multiple of 0.01 × Hausdorff(a, b): 2.98 (2.975) on 416819772
-     * at g = 0, then 2.63 on 416820296 at g = 0.99; issue 12 asks for 3. Slots closed across their width
+     * at g = 0, then 2.57 on 416820296 at g = 0.99; issue 12 asks for 3. Slots closed across their width
      * (SlotSpike): 416821371 7.87 to 1.77, 416819820 7.82 to 1.91, 416819422 5.30 to 1.12, 416821340 5.86 to 1.15,
-     * 416821422 4.99 to 2.48, -2056195325 3.49 to 1.00; 416820296 4.09 to 2.63 (a notch that bends on its way in:
+     * 416821422 4.99 to 2.48, -2056195325 3.49 to 1.00; 416820296 4.09 to 2.57 (a notch that bends on its way in:
      * a spike with one bend), 416821229 3.71 to 1.36 (walls past jogs at the end wall's corners, the spike square
      * to b's side), 417551092 3.54 to 2.01 (a ragged end wall, walls 6° off parallel).
      */
