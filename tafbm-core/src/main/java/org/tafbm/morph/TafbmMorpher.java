@@ -78,8 +78,8 @@ import org.tafbm.matching.SideMatching;
  * side that closes it is shorter than GATE times the mouth's width and its direction is not kept. A slot whose
  * spike does not fit or is not kept (the spiked plan folds at a probe, or moves more between neighbouring g than the
  * plain one, or the plain one's steps stay within 2.5 × 0.01 × Hausdorff(a, b), as a cut-away spike is a jump of
- * the slot's length to an outline measure at g = 0 → 0.05; rings over 256 vertices are not searched) is shortened along its length as the paper's sides shrink,
- * so its end travels the slot's length while Hausdorff(a, b) sees only its half-width: steps between neighbouring g
+ * the slot's length to an outline measure at g = 0 → 0.05; rings over 256 vertices are not searched) is shortened
+ * along its length as the paper's sides shrink, so its end travels the slot's length while Hausdorff(a, b) sees only its half-width: steps between neighbouring g
  * would reach 4 to 8 × 0.01 × Hausdorff(a, b). Slots are found straight, with one bend (416820296, 4.09 before),
  * with jogs at the end wall's corners (416821229, 3.71) or with a ragged end wall (417551092, 3.54); the worst step
  * on the NLS pairs is now 2.98 (416819772 at g = 0), none of the 574 above 3 (416821371's 64 m courtyard
@@ -189,8 +189,8 @@ public final class TafbmMorpher implements MorphStrategy {
             return null; // no plain plan needed to say so
         }
         RingPlan plain = ringPlan(shellA, shellB, null, radius, options.angleTolerance(), anchor, centre, shift);
-        return SlotSpike.steadier(plan, plain, SlotSpike.enough(f, shellA, shellB, false)) ? new ValidityRepair.ShellMatch(plan, radius, options.angleTolerance(),
-                shift) : null;
+        return SlotSpike.steadier(plan, plain, SlotSpike.enough(f, shellA, shellB, false))
+                ? new ValidityRepair.ShellMatch(plan, radius, options.angleTolerance(), shift) : null;
     }
 
     /** A ring's open, counter-clockwise vertices without repeats or collinear vertices; three at least. */
