@@ -36,7 +36,13 @@ import org.tafbm.construction.RingPlan;
  * than a quarter of the end wall) until b's ring crosses the centre line at P, the centre line turned by up to
  * {@link #WALLS} to keep farthest from a's walls (through the narrowest place of walls that jog); a shell's notch so
  * found has walls within {@value #STRAIGHT}° of its centre line and that line within {@value #SQUARE}° of square to
- * b's side at P (so its walls turn as b's sides do and keep their right angles). Either way its length |PT| must
+ * b's side at P, else turned square to it if within {@value #STRAIGHT}° (so its walls turn as b's sides do and keep
+ * their right angles); the walls beside the end wall are found past up to {@value #JOGS} jogs at its corners. A
+ * shell's notch whose walls both turn the same way on their way in (a notch that bends once) gets a spike with one
+ * bend C, where the inner leg's centre line meets the outer one's, C matched to the walls' corners; one whose end
+ * wall is a ragged chain of up to {@value #RAGGED} sides gets a spike square to b's side with walls within
+ * {@value #LOOSE}° of it (one within {@value #STRAIGHT}°), neither running on far along b's side past the mouth.
+ * Either way its length |PT| must
  * exceed {@value #ASPECT} × its width (area / length, or twice the walls' largest distance from the centre line),
  * its mouth must be narrower than its length / {@value #MOUTH} (so a sliver along a whole side of b is no slot),
  * PT must run inside it, and P must lie inside a side of b, except where b's mouth bends at one corner of b off a's
@@ -60,7 +66,8 @@ final class SlotSpike {
 
     /**
      * b's ring with the spikes of a's slots, the split points they force, and per spike its ring indices {P, T, T,
-     * P', mergeP} (the two walls P→T and T→P'; mergeP 0 when P is a corner of b, 1 when inside a side).
+     * P', mergeP} (the two walls P→T and T→P'; mergeP 0 when P is a corner of b, 1 when inside a side; a bent spike
+     * has its bend C between P and T and again between T and P').
      *
      * @param ring b's ring with the spikes (open, counter-clockwise)
      * @param forced per vertex of ring, the vertex of a its split point is given at, else −1
@@ -82,12 +89,14 @@ final class SlotSpike {
     static final int MAX_VERTICES = 256;
 
     /**
-     * Whether the spiked plan moves less between neighbouring g than the plain one: the largest Hausdorff distance
-     * between the rings at g = k/100 and (k+1)/100 (0 &lt; g &lt; 1, as lines), which a slot shortened along its
-     * length makes its length / 100, and closed across its width its half-width / 100. A spike that makes some other
-     * part of the ring jump is not kept.
+     * Whether the spiked plan moves less between neighbouring g than the plain one, where the plain one moves more than
+     * it must: the largest Hausdorff distance between the rings at g = k/100 and (k+1)/100 (0 &lt; g &lt; 1, as lines),
+     * which a slot shortened along its length makes its length / 100, and closed across its width its half-width /
+     * 100. A spike that makes some other part of the ring jump is not kept; nor is one where the plain plan's largest
+     * step is at most {@code enough} (a spike costs its crack: cut away at g = {@link TafbmPlan#GATE}, it is a step of
+     * the slot's length to an outline measure at coarser steps of g).
      */
-    static boolean steadier(RingPlan spiked, RingPlan plain) {
+    static boolean steadier(RingPlan spiked, RingPlan plain, double enough) {
         Coordinate[][] rs = rings(spiked);
         Coordinate[][] rp = rings(plain);
         if (rs == null) {
@@ -98,7 +107,50 @@ final class SlotSpike {
         }
         double plainStep = largestStep(rp, Double.POSITIVE_INFINITY);
         // the spiked plan's steps are measured only until one reaches the plain plan's largest
-        return largestStep(rs, plainStep) < plainStep;
+        return plainStep > enough && largestStep(rs, plainStep) < plainStep;
+    }
+
+    /**
+     * How much of a step a plain plan may take before a spike is worth its crack: {@value #NEEDED} × 0.01 × the
+     * region Hausdorff distance of the two rings (the largest distance from a point of one ring outside the other's
+     * area to the other ring, sampled at vertices and every 1/128 of the perimeter): below issue 12's goal of 3, as
+     * a ring's line step bounds its region step from above. For holes the region is outside the rings.
+     */
+    static double enough(GeometryFactory f, Coordinate[] a, Coordinate[] b, boolean holes) {
+        Polygon pa = f.createPolygon(closed(a));
+        Polygon pb = f.createPolygon(closed(b));
+        return NEEDED * 0.01 * Math.max(outside(f, a, pb, holes), outside(f, b, pa, holes));
+    }
+
+    /** The share of issue 12's goal (3 × 0.01 × Hausdorff(a, b) per step) the plain plan may use without a spike. */
+    static final double NEEDED = 2.5;
+
+    /**
+     * The largest distance from a point of ring r outside p (inside, for holes) to p's ring (vertices and 128
+     * samples of r).
+     */
+    private static double outside(GeometryFactory f, Coordinate[] r, Polygon p, boolean holes) {
+        org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator in =
+                new org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator(p);
+        IndexedFacetDistance to = new IndexedFacetDistance(p.getExteriorRing());
+        double perimeter = 0;
+        for (int i = 0; i < r.length; i++) {
+            perimeter += r[i].distance(r[(i + 1) % r.length]);
+        }
+        double spacing = perimeter / 128;
+        double most = 0;
+        for (int i = 0; i < r.length; i++) {
+            Coordinate s = r[i];
+            Coordinate e = r[(i + 1) % r.length];
+            int steps = Math.max(1, (int) Math.ceil(s.distance(e) / spacing));
+            for (int k = 0; k < steps; k++) {
+                Coordinate q = new Coordinate(s.x + k * (e.x - s.x) / steps, s.y + k * (e.y - s.y) / steps);
+                if ((in.locate(q) == org.locationtech.jts.geom.Location.EXTERIOR) != holes) {
+                    most = Math.max(most, to.distance(f.createPoint(q)));
+                }
+            }
+        }
+        return most;
     }
 
     /** The plan's rings at g = 1/100 … 99/100, or null where it has none. */
@@ -224,10 +276,19 @@ final class SlotSpike {
 
     /** One slot: where its spike leaves b's side {@code side} (P), its tip T, and a's vertices it is matched to. */
     private record Slot(int side, Coordinate p, Coordinate t, int mouthStart, int endWall, int mouthEnd,
-            boolean corner) {
+            boolean corner, Bend bend) {
         Slot(int side, Coordinate p, Coordinate t, int mouthStart, int endWall, int mouthEnd) {
-            this(side, p, t, mouthStart, endWall, mouthEnd, false);
+            this(side, p, t, mouthStart, endWall, mouthEnd, false, null);
         }
+
+        /** The spike's length: out to T (through its bend). */
+        double length() {
+            return bend == null ? p.distance(t) : p.distance(bend.c()) + bend.c().distance(t);
+        }
+    }
+
+    /** Where a bent slot's spike turns, C, and the vertices of a where its walls turn (left, then right). */
+    private record Bend(Coordinate c, int left, int right) {
     }
 
     /**
@@ -368,7 +429,7 @@ final class SlotSpike {
         if (!part.buffer(tol).covers(spike)) {
             return null;
         }
-        return corner >= 0 ? new Slot(side, p, t, first, end, m2, true) : new Slot(side, p, t, m1, end, m2);
+        return corner >= 0 ? new Slot(side, p, t, first, end, m2, true, null) : new Slot(side, p, t, m1, end, m2);
     }
 
     /** The one corner of b on the part's boundary off a's ring (where b's mouth bends), or −1. */
@@ -413,10 +474,9 @@ final class SlotSpike {
             if (!offB[k] || !offB[k1] || !near.contains(a[k]) || !near.contains(a[k1])) {
                 continue;
             }
-            Coordinate prev = a[(k - 1 + n) % n];
-            Coordinate next = a[(k + 2) % n];
-            double[] in = unit(prev, a[k]);
-            double[] out = unit(a[k1], next);
+            double jog = a[k].distance(a[k1]) / 4;
+            double[] in = wallBeside(a, k, -1, jog);
+            double[] out = wallBeside(a, k1, 1, jog);
             if (in[0] * -out[0] + in[1] * -out[1] < Math.cos(Math.toRadians(walls))) {
                 continue; // the walls beside the end wall are not opposite (tested before the distance: cheaper)
             }
@@ -427,13 +487,159 @@ final class SlotSpike {
             covering = covering != null ? covering : part.buffer(tol);
             toA = toA != null ? toA : new IndexedFacetDistance(f.createLinearRing(closed(a)));
             Slot c = widest(f, a, b, k, u, tol, covering, toA, walls);
-            if (c != null && c.p().distance(c.t()) > bestLength) {
-                best = c;
-                bestLength = c.p().distance(c.t());
+            if (c == null && walls < WALLS) {
+                c = bent(f, a, b, k, u, tol, covering, walls);
             }
+            if (c != null && c.length() > bestLength) {
+                best = c;
+                bestLength = c.length();
+            }
+        }
+        if (best == null && walls < WALLS) {
+            best = byRaggedEnd(f, part, a, b, offB, tol, near);
         }
         return best;
     }
+
+    /**
+     * A cheap first test that the spike from p to t runs in b − a: t does not lie inside a and no side of a crosses
+     * it properly (the part's covering then usually holds; it is still tested).
+     */
+    private static boolean clearOf(Coordinate[] a, Coordinate p0, Coordinate t0) {
+        // the spike less a millionth at each end: its ends lie on a's or b's ring, where rounding decides the side
+        double dx = 1e-6 * (t0.x - p0.x);
+        double dy = 1e-6 * (t0.y - p0.y);
+        Coordinate p = new Coordinate(p0.x + dx, p0.y + dy);
+        Coordinate t = new Coordinate(t0.x - dx, t0.y - dy);
+        int n = a.length;
+        if (org.locationtech.jts.algorithm.RayCrossingCounter.locatePointInRing(t, closed(a))
+                == org.locationtech.jts.geom.Location.INTERIOR) {
+            return false;
+        }
+        for (int i = 0; i < n; i++) {
+            Coordinate s = a[i];
+            Coordinate e = a[(i + 1) % n];
+            int o1 = org.locationtech.jts.algorithm.Orientation.index(p, t, s);
+            int o2 = org.locationtech.jts.algorithm.Orientation.index(p, t, e);
+            int o3 = org.locationtech.jts.algorithm.Orientation.index(s, e, p);
+            int o4 = org.locationtech.jts.algorithm.Orientation.index(s, e, t);
+            if (o1 * o2 < 0 && o3 * o4 < 0) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /**
+     * The slot, or null when a wall's vertex past the mouth lies farther than {@code beyond} past it: a wall that
+     * runs on along b's next side, whose vertex past the mouth is far along that side (matched to P it would pull
+     * b's corner along; matched to its vertex short of the mouth instead, the jogs there fold against b's side).
+     */
+    private static Slot wallsEndAtMouth(Coordinate[] a, Slot s, double[] v, double beyond) {
+        if (s == null) {
+            return null;
+        }
+        double mouth = (s.p().x - s.t().x) * v[0] + (s.p().y - s.t().y) * v[1];
+        for (int i : new int[] {s.mouthStart(), s.mouthEnd()}) {
+            if ((a[i].x - s.t().x) * v[0] + (a[i].y - s.t().y) * v[1] > mouth + beyond) {
+                return null;
+            }
+        }
+        return s;
+    }
+
+    /** The most sides a ragged end wall ({@link #byRaggedEnd}) may have. */
+    static final int RAGGED = 12;
+
+    /**
+     * How far each wall of a shell's notch with a ragged end may turn from its spike, which runs square to b's side
+     * (degrees); one of them must be within {@link #STRAIGHT}.
+     */
+    static final double LOOSE = 8;
+
+    /**
+     * The longest shell's notch in this part whose end wall is ragged (a chain of 2 to {@value #RAGGED} sides of a
+     * off b, from k to k2, whose length is at most 2.5 × the distance across it: no long wall inside), or null. The
+     * walls beside it (past jogs) run back to b's ring each within {@value #LOOSE}° of square to b's side there, one
+     * within {@value #STRAIGHT}° (a's notch with walls a few degrees off parallel, 417551092); the spike runs from
+     * the chain's middle T, square to b's side, inside the part; T is matched to k. A wall that runs on far along
+     * b's side past the mouth ({@link #wallsEndAtMouth}) is not a slot's.
+     */
+    private static Slot byRaggedEnd(GeometryFactory f, Polygon part, Coordinate[] a, Coordinate[] b, boolean[] offB,
+            double tol, org.locationtech.jts.geom.Envelope near) {
+        int n = a.length;
+        List<Slot> found = new ArrayList<>();
+        double cosLoose = Math.cos(Math.toRadians(LOOSE));
+        for (int k = 0; k < n; k++) {
+            double chain = 0;
+            for (int m = 1; m <= RAGGED && m < n / 2; m++) {
+                int k2 = (k + m) % n;
+                int prev = (k2 - 1 + n) % n;
+                if (!offB[prev] || !offB[k2] || !near.contains(a[k2])) {
+                    break;
+                }
+                chain += a[prev].distance(a[k2]);
+                double span = a[k].distance(a[k2]);
+                if (m < 2 || chain > 2.5 * span) {
+                    continue;
+                }
+                double[] in = wallBeside(a, k, -1, span / 4);
+                double[] out = wallBeside(a, k2, 1, span / 4);
+                if (in[0] * -out[0] + in[1] * -out[1] < Math.cos(Math.toRadians(2 * LOOSE))) {
+                    continue; // cheapest first
+                }
+                double[] u = unit(new Coordinate(0, 0), new Coordinate(out[0] - in[0], out[1] - in[1]));
+                double[] hit = {Double.POSITIVE_INFINITY, -1};
+                if (Math.abs((a[k2].x - a[k].x) * u[0] + (a[k2].y - a[k].y) * u[1]) > span / 2
+                        || ray(b, mid(a[k], a[k2]), u, hit) < 0) {
+                    // the chain runs across the slot (within 60° of square to its walls), not along a wall
+                    continue;
+                }
+                double[] d = unit(b[(int) hit[1]], b[((int) hit[1] + 1) % b.length]);
+                double[] v = {d[1], -d[0]}; // out of b
+                double l = -(v[0] * in[0] + v[1] * in[1]);
+                double r = v[0] * out[0] + v[1] * out[1];
+                if (Math.min(l, r) < cosLoose || Math.max(l, r) < Math.cos(Math.toRadians(STRAIGHT))) {
+                    continue;
+                }
+                Slot c = wallsEndAtMouth(a, wallsReach(a, along(a, b, k, k2, v, tol, LOOSE), v), v, span / 4);
+                if (c != null && clearOf(a, c.p(), c.t())) {
+                    found.add(c);
+                }
+            }
+        }
+        // the longest whose spike runs inside the part (the costly test last, longest first)
+        found.sort(Comparator.comparingDouble(Slot::length).reversed());
+        Geometry covering = found.isEmpty() ? null : part.buffer(tol);
+        for (Slot c : found) {
+            if (covering.covers(f.createLineString(new Coordinate[] {c.p(), c.t()}))) {
+                return c;
+            }
+        }
+        return null;
+    }
+
+    /**
+     * The direction (along the ring) of the first side of a from vertex {@code from} (step −1: the side arriving
+     * there, +1: the side leaving it) that is not a jog shorter than {@code jog}, looking past up to
+     * {@value #JOGS} jogs: the wall beside an end wall whose corners jog.
+     */
+    private static double[] wallBeside(Coordinate[] a, int from, int step, double jog) {
+        int n = a.length;
+        int i = from;
+        for (int s = 0; s < JOGS; s++) {
+            int j = ((i + step) % n + n) % n;
+            if (a[i].distance(a[j]) >= jog) {
+                break;
+            }
+            i = j;
+        }
+        int j = ((i + step) % n + n) % n;
+        return step < 0 ? unit(a[j], a[i]) : unit(a[i], a[j]);
+    }
+
+    /** How many jogs at an end wall's corner {@link #wallBeside} looks past. */
+    static final int JOGS = 3;
 
     /**
      * The slot with end wall k whose centre line runs along u inside the part; else, of those whose line turns from
@@ -447,7 +653,10 @@ final class SlotSpike {
             return straight; // along the walls' own direction: they keep it (and their right angles)
         }
         if (walls < WALLS) {
-            return null; // a notch's spike runs along its walls only, so that they keep their right angles
+            // else square to b's side where u meets it: a's walls, within STRAIGHT of it, turn as b's sides do
+            Slot square = squareToB(a, b, k, u, tol, walls);
+            return square != null && clearOf(a, square.p(), square.t())
+                    && covering.covers(f.createLineString(new Coordinate[] {square.p(), square.t()})) ? square : null;
         }
         Slot best = null;
         double clearance = -1;
@@ -473,11 +682,137 @@ final class SlotSpike {
     }
 
     /**
+     * The slot with end wall k of a shell's notch that bends once on its way in, or null: its walls run back from
+     * the end wall along u (within {@code walls}, through jogs) to corners where both turn the same way, onto an
+     * outer leg whose walls are parallel (within {@code walls}) and run to b's ring. The spike runs from T along
+     * the inner leg's centre line to C, where that meets the outer leg's centre line, and on along it to P on b's
+     * ring; the outer leg's line is square to b's side there (within {@link #SQUARE}, else turned square if
+     * within {@link #STRAIGHT}, the inner leg's turned with it, so the spike keeps a's angle at the bend). C is
+     * matched to the walls' corners. The spike must run inside the part, longer than {@value #ASPECT} × the
+     * wider leg's width.
+     */
+    private static Slot bent(GeometryFactory f, Coordinate[] a, Coordinate[] b, int k, double[] u, double tol,
+            Geometry covering, double walls) {
+        int n = a.length;
+        int k1 = (k + 1) % n;
+        Coordinate t = mid(a[k], a[k1]);
+        double jog = a[k].distance(a[k1]) / 4;
+        int cl = wallEnd(a, k, -1, t, u, Double.POSITIVE_INFINITY, jog, walls);
+        int cr = wallEnd(a, k1, 1, t, u, Double.POSITIVE_INFINITY, jog, walls);
+        if (cl < 0 || cr < 0 || cl == cr) {
+            return null;
+        }
+        double[] l1 = wallBeside(a, cl, -1, jog);
+        double[] r1 = wallBeside(a, cr, 1, jog);
+        if (-l1[0] * r1[0] - l1[1] * r1[1] < Math.cos(Math.toRadians(walls))) {
+            return null; // the outer leg's walls (both run towards the mouth) are not parallel
+        }
+        double[] u1 = unit(new Coordinate(0, 0), new Coordinate(r1[0] - l1[0], r1[1] - l1[1]));
+        double[] v1 = squareTo(b, centre(a[cl], a[cr], t, u, u1), u1);
+        if (v1 == null) {
+            return null;
+        }
+        // the inner leg's line turned as the outer one was, so the spike's angle at C is a's
+        double cos = u1[0] * v1[0] + u1[1] * v1[1];
+        double sin = u1[0] * v1[1] - u1[1] * v1[0];
+        double[] v = {u[0] * cos - u[1] * sin, u[0] * sin + u[1] * cos};
+        Coordinate c = centre(a[cl], a[cr], t, v, v1);
+        double[] hit = {Double.POSITIVE_INFINITY, -1};
+        if (c == null || (c.x - t.x) * v[0] + (c.y - t.y) * v[1] <= 0 || ray(b, c, v1, hit) < 0) {
+            return null;
+        }
+        int side = (int) hit[1];
+        Coordinate p = new Coordinate(c.x + hit[0] * v1[0], c.y + hit[0] * v1[1]);
+        int left = wallEnd(a, cl, -1, c, v1, hit[0], jog, walls);
+        int right = wallEnd(a, cr, 1, c, v1, hit[0], jog, walls);
+        double inner = c.distance(t);
+        double width = 2 * Math.max(Math.max(halfWidth(a, cl, k, t, v, inner), halfWidth(a, k1, cr, t, v, inner)),
+                Math.max(halfWidth(a, left, cl, c, v1, hit[0]), halfWidth(a, cr, right, c, v1, hit[0])));
+        if (left < 0 || right < 0 || left == right || !(inner + hit[0] > ASPECT * width)
+                || p.distance(b[side]) <= tol || p.distance(b[(side + 1) % b.length]) <= tol
+                || !clearOf(a, p, c) || !clearOf(a, c, t)
+                || !covering.covers(f.createLineString(new Coordinate[] {p, c, t}))) {
+            return null;
+        }
+        return new Slot(side, p, t, left, k, right, false, new Bend(c, cl, cr));
+    }
+
+    /**
+     * Where the line from t along u meets the centre line (direction d) between parallel walls through wl and wr,
+     * or null when u runs along it.
+     */
+    private static Coordinate centre(Coordinate wl, Coordinate wr, Coordinate t, double[] u, double[] d) {
+        double[] nrm = {-d[1], d[0]};
+        double off = ((wl.x - t.x) * nrm[0] + (wl.y - t.y) * nrm[1] + (wr.x - t.x) * nrm[0]
+                + (wr.y - t.y) * nrm[1]) / 2;
+        double across = u[0] * nrm[0] + u[1] * nrm[1];
+        return Math.abs(across) < 1e-9 ? null : new Coordinate(t.x + off / across * u[0], t.y + off / across * u[1]);
+    }
+
+    /**
+     * The direction from c along u, or square to the side of b that it meets if that is within {@link #STRAIGHT} of
+     * it and u is not within {@link #SQUARE}; null when it meets no side or is farther from square.
+     */
+    private static double[] squareTo(Coordinate[] b, Coordinate c, double[] u) {
+        double[] hit = {Double.POSITIVE_INFINITY, -1};
+        if (c == null || ray(b, c, u, hit) < 0) {
+            return null;
+        }
+        int side = (int) hit[1];
+        double[] d = unit(b[side], b[(side + 1) % b.length]);
+        if (square(u, d)) {
+            return u;
+        }
+        double[] v = {d[1], -d[0]}; // out of b (counter-clockwise: b's inside is on the left)
+        return v[0] * u[0] + v[1] * u[1] >= Math.cos(Math.toRadians(STRAIGHT)) ? v : null;
+    }
+
+    /**
+     * The slot with end wall k whose centre line is square to the side of b that u meets (within
+     * {@link #STRAIGHT} of u), or null.
+     */
+    private static Slot squareToB(Coordinate[] a, Coordinate[] b, int k, double[] u, double tol, double walls) {
+        double[] hit = {Double.POSITIVE_INFINITY, -1};
+        ray(b, mid(a[k], a[(k + 1) % a.length]), u, hit);
+        if (hit[1] < 0) {
+            return null;
+        }
+        int side = (int) hit[1];
+        double[] d = unit(b[side], b[(side + 1) % b.length]);
+        double[] v = {d[1], -d[0]}; // out of b (counter-clockwise: b's inside is on the left)
+        if (v[0] * u[0] + v[1] * u[1] < Math.cos(Math.toRadians(STRAIGHT))) {
+            return null;
+        }
+        return wallsReach(a, along(a, b, k, v, tol, walls), v);
+    }
+
+    /**
+     * The slot, or null when one of its walls ends (turns away) less than half way from its end to its mouth: a step
+     * of a's ring beside a long side, not a slot.
+     */
+    private static Slot wallsReach(Coordinate[] a, Slot s, double[] v) {
+        if (s == null) {
+            return null;
+        }
+        double mouth = (s.p().x - s.t().x) * v[0] + (s.p().y - s.t().y) * v[1];
+        for (int i : new int[] {s.mouthStart(), s.mouthEnd()}) {
+            if ((a[i].x - s.t().x) * v[0] + (a[i].y - s.t().y) * v[1] < mouth / 2) {
+                return null;
+            }
+        }
+        return s;
+    }
+
+    /**
      * The slot with end wall k of a and centre line from its middle along u, or null: the ray meets b's ring inside a
      * side, the walls reach it and it is longer than {@value #ASPECT} widths (not yet checked to run inside the part).
      */
     private static Slot along(Coordinate[] a, Coordinate[] b, int k, double[] u, double tol, double walls) {
-        int k1 = (k + 1) % a.length;
+        return along(a, b, k, (k + 1) % a.length, u, tol, walls);
+    }
+
+    /** {@link #along(Coordinate[], Coordinate[], int, double[], double, double)} for an end wall from k to k1. */
+    private static Slot along(Coordinate[] a, Coordinate[] b, int k, int k1, double[] u, double tol, double walls) {
         Coordinate t = mid(a[k], a[k1]);
         double[] hit = {Double.POSITIVE_INFINITY, -1};
         ray(b, t, u, hit);
@@ -580,8 +915,11 @@ final class SlotSpike {
         return most;
     }
 
-    /** Lowers hit {distance, side} to the nearest side of the ring the ray q + s·u (s &gt; 0) crosses. */
-    private static void ray(Coordinate[] ring, Coordinate q, double[] u, double[] hit) {
+    /**
+     * Lowers hit {distance, side} to the nearest side of the ring the ray q + s·u (s &gt; 0) crosses; returns the
+     * side hit (−1 when none).
+     */
+    private static int ray(Coordinate[] ring, Coordinate q, double[] u, double[] hit) {
         for (int i = 0; i < ring.length; i++) {
             Coordinate s = ring[i];
             Coordinate e = ring[(i + 1) % ring.length];
@@ -600,6 +938,7 @@ final class SlotSpike {
                 hit[1] = i;
             }
         }
+        return (int) hit[1];
     }
 
     private static Coordinate mid(Coordinate s, Coordinate e) {
@@ -696,6 +1035,16 @@ final class SlotSpike {
                     continue;
                 }
                 int at = out.size();
+                Bend bend = slot.bend();
+                if (bend != null) {
+                    // out through C to T and back through C, C matched to the corners of a's walls
+                    out.addAll(List.of(slot.p().copy(), bend.c().copy(), slot.t().copy(), bend.c().copy(),
+                            slot.p().copy()));
+                    forced.addAll(List.of(slot.mouthStart(), bend.left(), slot.endWall(), bend.right(),
+                            slot.mouthEnd()));
+                    walls[s] = new int[] {at, at + 2, at + 2, at + 4, 1};
+                    continue;
+                }
                 out.add(slot.p().copy());
                 out.add(slot.t().copy());
                 out.add(slot.p().copy());
