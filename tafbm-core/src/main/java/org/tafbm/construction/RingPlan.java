@@ -647,6 +647,155 @@ public final class RingPlan {
         return out.toArray(new Coordinate[0]);
     }
 
+    /**
+     * Every plan vertex's position at 0 ≤ g ≤ 1 (vertex i starts side i, collinear ones too), for plan-time
+     * measures; {@code null} when the closure correction would flip a side.
+     */
+    public Coordinate[] vertices(double g) {
+        int n = p.length;
+        double[] xs = new double[n];
+        double[] ys = new double[n];
+        if (!positions(g, xs, ys)) {
+            return null;
+        }
+        Coordinate[] c = new Coordinate[n];
+        for (int i = 0; i < n; i++) {
+            c[i] = new Coordinate(xs[i], ys[i]);
+        }
+        return c;
+    }
+
+    /**
+     * The ring at 0 &lt; g &lt; 1 with slots made shallower: per slot {m1, e1, m2} (plan vertices: where its first
+     * wall leaves the mouth, that wall's far corner, where the other wall meets the mouth; the slot runs from m1
+     * to m2 in ring order) and a share 0 &lt; λ ≤ 1, the part of the slot deeper than λ of its depth is cut off by a
+     * line square to the first wall (m1 to e1 at g), depth measured along that wall from the mouth: the ring runs
+     * from where it first crosses that line after m1 straight to where it last crosses it before m2. Depth counts
+     * from the deeper of m1 and m2, so the line never passes the mouth. The walls keep their directions (they are
+     * only shortened); a slot whose walls do not cross the line (a depth of nothing) is left as it is. Closed,
+     * in the orientation built, collinear and vanished vertices left out as in {@link #at}; {@code null} when the
+     * closure correction would flip a side. Simplicity is the caller's to check. Allocates working arrays of the
+     * plan's size.
+     *
+     * @throws IllegalArgumentException if a slot is not three plan vertices or a share is not in (0, 1]
+     */
+    public Coordinate[] atClipped(double g, int[][] slots, double[] share) {
+        int n = p.length;
+        if (slots.length != share.length) {
+            throw new IllegalArgumentException(slots.length + " slots but " + share.length + " shares");
+        }
+        double[] xs = new double[n + 2 * slots.length];
+        double[] ys = new double[n + 2 * slots.length];
+        double[] px = new double[n];
+        double[] py = new double[n];
+        if (!positions(g, px, py)) {
+            return null;
+        }
+        System.arraycopy(px, 0, xs, 0, n);
+        System.arraycopy(py, 0, ys, 0, n);
+        boolean[] removed = new boolean[n];
+        int[] before = new int[slots.length]; // per slot, the last kept vertex before its cut line, or −1
+        for (int k = 0; k < slots.length; k++) {
+            int[] sl = slots[k];
+            if (sl.length != 3 || !(share[k] > 0 && share[k] <= 1)) {
+                throw new IllegalArgumentException("slot " + k + " must be {m1, e1, m2} with a share in (0, 1]");
+            }
+            before[k] = clip(sl, share[k], xs, ys, removed, n + 2 * k);
+        }
+        int start = pin;
+        while (removed[start]) {
+            start = (start + 1) % n;
+        }
+        boolean[] junction = new boolean[n + 2 * slots.length];
+        int[] order = new int[n + 2 * slots.length];
+        int size = 0;
+        for (int s = 0; s < n; s++) {
+            int v = (start + s) % n;
+            if (removed[v]) {
+                continue;
+            }
+            order[size++] = v;
+            for (int k = 0; k < slots.length; k++) {
+                if (before[k] == v) {
+                    order[size++] = n + 2 * k;
+                    order[size++] = n + 2 * k + 1;
+                    junction[n + 2 * k] = true;
+                    junction[n + 2 * k + 1] = true;
+                }
+            }
+        }
+        return ringOf(order, size, xs, ys, junction);
+    }
+
+    /**
+     * Cuts one slot at its share of depth: marks the vertices beyond the line removed, writes the two crossing
+     * points at indices at and at + 1, and returns the last vertex before the first crossing (−1: not cut).
+     */
+    private int clip(int[] sl, double share, double[] xs, double[] ys, boolean[] removed, int at) {
+        int n = p.length;
+        int m1 = sl[0];
+        int e1 = sl[1];
+        int m2 = sl[2];
+        double ux = xs[e1] - xs[m1];
+        double uy = ys[e1] - ys[m1];
+        double len = Math.hypot(ux, uy);
+        if (!(len > tiny)) {
+            return -1;
+        }
+        ux /= len;
+        uy /= len;
+        int span = ((m2 - m1) % n + n) % n;
+        double from = Math.max(0, (xs[m2] - xs[m1]) * ux + (ys[m2] - ys[m1]) * uy);
+        double deepest = from;
+        for (int s = 1; s < span; s++) {
+            int v = (m1 + s) % n;
+            deepest = Math.max(deepest, (xs[v] - xs[m1]) * ux + (ys[v] - ys[m1]) * uy);
+        }
+        double line = from + share * (deepest - from);
+        if (!(deepest - line > tiny)) {
+            return -1; // nothing deeper than the line
+        }
+        int first = -1; // chain position of the last vertex before the first crossing
+        for (int s = 0; s < span && first < 0; s++) {
+            if (depth(m1 + s + 1, m1, ux, uy, xs, ys) > line) {
+                first = s;
+            }
+        }
+        int last = -1; // chain position of the first vertex after the last crossing
+        for (int s = span; s > 0 && last < 0; s--) {
+            if (depth(m1 + s - 1, m1, ux, uy, xs, ys) > line) {
+                last = s;
+            }
+        }
+        if (first < 0 || last < 0 || last - first < 2) {
+            return -1;
+        }
+        cross(m1 + first, m1 + first + 1, m1, ux, uy, line, xs, ys, at);
+        cross(m1 + last, m1 + last - 1, m1, ux, uy, line, xs, ys, at + 1);
+        for (int s = first + 1; s < last; s++) {
+            removed[(m1 + s) % n] = true;
+        }
+        return (m1 + first) % n;
+    }
+
+    private double depth(int v, int m1, double ux, double uy, double[] xs, double[] ys) {
+        int w = v % p.length;
+        return (xs[w] - xs[m1]) * ux + (ys[w] - ys[m1]) * uy;
+    }
+
+    /** The point at depth {@code line} on the side from vertex in (not deeper) to vertex out (deeper), into at. */
+    private void cross(int in, int out, int m1, double ux, double uy, double line, double[] xs, double[] ys,
+            int at) {
+        int n = p.length;
+        int i = in % n;
+        int o = out % n;
+        double di = depth(i, m1, ux, uy, xs, ys);
+        double dout = depth(o, m1, ux, uy, xs, ys);
+        double t = (line - di) / (dout - di);
+        xs[at] = xs[i] + t * (xs[o] - xs[i]);
+        ys[at] = ys[i] + t * (ys[o] - ys[i]);
+    }
+
     /** Every plan vertex's position at g (vertex i starts side i) into xs, ys; false when a side would flip. */
     private boolean positions(double g, double[] xs, double[] ys) {
         int n = p.length;

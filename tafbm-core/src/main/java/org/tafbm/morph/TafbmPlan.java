@@ -49,6 +49,9 @@ public final class TafbmPlan extends PairPlan {
     /** The shell plan's cuts ({@link RingPlan#atCut}) of courtyard gates closing at b and opening from a. */
     private final int[][] closing;
     private final int[][] opening;
+    /** The shell's and each matched hole's closed slots made shallower near b (null: none). */
+    private final SlotRetraction shellRetraction;
+    private final SlotRetraction[] holeRetractions;
 
     TafbmPlan(Polygon a, Polygon b, RingPlan shell, List<MatchedHole> matchedHoles, List<OneSidedHole> oneSidedHoles,
             int[][] closing, int[][] opening, double matchRadius, double angleTolerance) {
@@ -67,6 +70,17 @@ public final class TafbmPlan extends PairPlan {
         for (int j = 0; j < this.oneSidedHoles.length; j++) {
             holeCentres[this.matchedHoles.length + j] = this.oneSidedHoles[j].centre();
         }
+        this.shellRetraction = SlotRetraction.of(shell, spikesOf(closing), a, b, factory);
+        this.holeRetractions = new SlotRetraction[this.matchedHoles.length];
+        for (int i = 0; i < this.matchedHoles.length; i++) {
+            MatchedHole h = this.matchedHoles[i];
+            holeRetractions[i] = SlotRetraction.of(h.plan(), h.spikes(), a, b, factory);
+        }
+    }
+
+    /** The cuts that are slots' spikes (a seventh entry 0), not gates. */
+    private static int[][] spikesOf(int[][] cuts) {
+        return java.util.Arrays.stream(cuts).filter(c -> c.length >= 7 && c[6] == 0).toArray(int[][]::new);
     }
 
     /**
@@ -166,8 +180,11 @@ public final class TafbmPlan extends PairPlan {
         }
         int[][] shut = shutAt(g);
         Coordinate[][] cut = shut == null ? null : shell.atCut(g, shut);
-        Coordinate[] outer = shut == null ? shell.at(g) : cut == null ? null : cut[0];
-        if (outer == null || !shell.isSimple(outer, factory)) {
+        // a ring with slots cut shallower is not the plan's ring vertex for vertex: checked without its boxes
+        boolean clipped = shut == null && shellRetraction != null && shellRetraction.active(g);
+        Coordinate[] outer = clipped ? shellRetraction.at(shell, g) : shut == null ? shell.at(g)
+                : cut == null ? null : cut[0];
+        if (outer == null || !(clipped ? Validity.isSimpleShell(outer, factory) : shell.isSimple(outer, factory))) {
             return ValidityRepair.nearerEnd(a, b, g);
         }
         LinearRing shellRing = ring(outer);
@@ -214,8 +231,10 @@ public final class TafbmPlan extends PairPlan {
     private boolean matchedHolesAt(double g, Coordinate[][] rings) {
         boolean broken = false;
         for (int i = 0; i < matchedHoles.length; i++) {
-            Coordinate[] c = matchedHoles[i].at(g);
-            if (c == null || !matchedHoles[i].plan().isSimple(c, factory)) {
+            boolean clipped = g >= GATE && holeRetractions[i] != null && holeRetractions[i].active(g);
+            Coordinate[] c = clipped ? holeRetractions[i].at(matchedHoles[i].plan(), g) : matchedHoles[i].at(g);
+            if (c == null || !(clipped ? Validity.isSimpleShell(c, factory)
+                    : matchedHoles[i].plan().isSimple(c, factory))) {
                 broken = true;
                 rings[i] = copy(g >= 0.5 ? matchedHoles[i].ofA() : matchedHoles[i].ofB()); // results own their points
             } else {
