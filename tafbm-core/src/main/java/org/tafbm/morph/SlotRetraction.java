@@ -122,6 +122,11 @@ final class SlotRetraction {
         return true;
     }
 
+    /** How many slots are made shallower. */
+    int slots() {
+        return slots.length;
+    }
+
     /** Whether some slot is shallower than its full depth at g (then {@link #at} clips). */
     boolean active(double g) {
         return g < latest;

@@ -149,6 +149,15 @@ public final class TafbmPlan extends PairPlan {
         return slots;
     }
 
+    /** Closed slots that are also made shallower near b ({@link SlotRetraction}), of {@link #closedSlots()}. */
+    int retractingSlots() {
+        int n = shellRetraction == null ? 0 : shellRetraction.slots();
+        for (SlotRetraction r : holeRetractions) {
+            n += r == null ? 0 : r.slots();
+        }
+        return n;
+    }
+
     /** Courtyards whose gate opens: holes of a that are notches in b; holes of the result for g &gt; 1 − GATE. */
     public int openingGates() {
         return opening.length;
