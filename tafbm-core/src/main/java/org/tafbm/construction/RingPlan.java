@@ -669,7 +669,8 @@ public final class RingPlan {
      * The ring at 0 &lt; g &lt; 1 with slots made shallower: per slot {m1, e1, m2} (plan vertices: where its first
      * wall leaves the mouth, that wall's far corner, where the other wall meets the mouth; the slot runs from m1
      * to m2 in ring order) and a share 0 &lt; λ ≤ 1, the part of the slot deeper than λ of its depth is cut off by a
-     * line square to the first wall (m1 to e1 at g), depth measured along that wall from the mouth: the ring runs
+     * line square to the first wall (the longest side from m1 to e1 at g), depth measured along that wall from the
+     * mouth: the ring runs
      * from where it first crosses that line after m1 straight to where it last crosses it before m2. Depth counts
      * from the deeper of m1 and m2, so the line never passes the mouth. The walls keep their directions (they are
      * only shortened); a slot whose walls do not cross the line (a depth of nothing) is left as it is. Closed,
@@ -677,7 +678,8 @@ public final class RingPlan {
      * closure correction would flip a side. Simplicity is the caller's to check. Allocates working arrays of the
      * plan's size.
      *
-     * @throws IllegalArgumentException if a slot is not three plan vertices or a share is not in (0, 1]
+     * @throws IllegalArgumentException if a slot is not three plan vertices, slots share a vertex (their runs from
+     *     m1 to m2 must be apart) or a share is not in (0, 1]
      */
     public Coordinate[] atClipped(double g, int[][] slots, double[] share) {
         int n = p.length;
@@ -694,13 +696,26 @@ public final class RingPlan {
         System.arraycopy(px, 0, xs, 0, n);
         System.arraycopy(py, 0, ys, 0, n);
         boolean[] removed = new boolean[n];
+        int[] owner = new int[n];
         int[] before = new int[slots.length]; // per slot, the last kept vertex before its cut line, or −1
         for (int k = 0; k < slots.length; k++) {
             int[] sl = slots[k];
             if (sl.length != 3 || !(share[k] > 0 && share[k] <= 1)) {
                 throw new IllegalArgumentException("slot " + k + " must be {m1, e1, m2} with a share in (0, 1]");
             }
-            before[k] = clip(sl, share[k], xs, ys, removed, n + 2 * k);
+            for (int v = sl[0]; ; v = (v + 1) % n) {
+                if (v < 0 || v >= n || owner[v] != 0) {
+                    throw new IllegalArgumentException("slot " + k + " is not a run of plan vertices apart from the "
+                            + "other slots'");
+                }
+                owner[v] = k + 1;
+                if (v == sl[2]) {
+                    break;
+                }
+            }
+        }
+        for (int k = 0; k < slots.length; k++) {
+            before[k] = clip(slots[k], share[k], xs, ys, removed, n + 2 * k);
         }
         int start = pin;
         while (removed[start]) {
@@ -734,23 +749,16 @@ public final class RingPlan {
     private int clip(int[] sl, double share, double[] xs, double[] ys, boolean[] removed, int at) {
         int n = p.length;
         int m1 = sl[0];
-        int e1 = sl[1];
         int m2 = sl[2];
-        double ux = xs[e1] - xs[m1];
-        double uy = ys[e1] - ys[m1];
-        double len = Math.hypot(ux, uy);
-        if (!(len > tiny)) {
+        double[] u = wall(sl, xs, ys);
+        if (u == null) {
             return -1;
         }
-        ux /= len;
-        uy /= len;
+        double ux = u[0];
+        double uy = u[1];
         int span = ((m2 - m1) % n + n) % n;
-        double from = Math.max(0, (xs[m2] - xs[m1]) * ux + (ys[m2] - ys[m1]) * uy);
-        double deepest = from;
-        for (int s = 1; s < span; s++) {
-            int v = (m1 + s) % n;
-            deepest = Math.max(deepest, (xs[v] - xs[m1]) * ux + (ys[v] - ys[m1]) * uy);
-        }
+        double from = u[2];
+        double deepest = u[3];
         double line = from + share * (deepest - from);
         if (!(deepest - line > tiny)) {
             return -1; // nothing deeper than the line
@@ -776,6 +784,56 @@ public final class RingPlan {
             removed[(m1 + s) % n] = true;
         }
         return (m1 + first) % n;
+    }
+
+    /**
+     * A slot's first wall direction at the given positions, the longest side from m1 to e1 (a jog or a step across
+     * the mouth is shorter than the wall), and the depths along it of the mouth (the deeper of m1 and m2, at least
+     * 0) and of the slot's deepest vertex: {ux, uy, from, deepest}; null where that side has no length.
+     */
+    private double[] wall(int[] sl, double[] xs, double[] ys) {
+        int n = p.length;
+        int m1 = sl[0];
+        int e1 = sl[1];
+        int m2 = sl[2];
+        double ux = 0;
+        double uy = 0;
+        double longest = 0;
+        for (int v = m1; v != e1; v = (v + 1) % n) {
+            int w = (v + 1) % n;
+            double len = Math.hypot(xs[w] - xs[v], ys[w] - ys[v]);
+            if (len > longest) {
+                longest = len;
+                ux = (xs[w] - xs[v]) / len;
+                uy = (ys[w] - ys[v]) / len;
+            }
+        }
+        if (!(longest > tiny)) {
+            return null;
+        }
+        int span = ((m2 - m1) % n + n) % n;
+        double from = Math.max(0, (xs[m2] - xs[m1]) * ux + (ys[m2] - ys[m1]) * uy);
+        double deepest = from;
+        for (int s = 1; s < span; s++) {
+            int v = (m1 + s) % n;
+            deepest = Math.max(deepest, (xs[v] - xs[m1]) * ux + (ys[v] - ys[m1]) * uy);
+        }
+        return new double[] {ux, uy, from, deepest};
+    }
+
+    /**
+     * The depth at g of a slot {m1, e1, m2} as {@link #atClipped} measures it (its deepest vertex beyond its
+     * mouth, along its first wall); NaN when the closure correction would flip a side at g.
+     */
+    public double slotDepth(double g, int[] slot) {
+        int n = p.length;
+        double[] xs = new double[n];
+        double[] ys = new double[n];
+        if (!positions(g, xs, ys)) {
+            return Double.NaN;
+        }
+        double[] u = wall(slot, xs, ys);
+        return u == null ? 0 : u[3] - u[2];
     }
 
     private double depth(int v, int m1, double ux, double uy, double[] xs, double[] ys) {

@@ -13,22 +13,28 @@ import org.tafbm.construction.Validity;
  * the crack a closed slot leaves near b is short when it is cut away below {@link TafbmPlan#GATE}. Closed across
  * its width alone, a slot is at g a crack g times its width wide but its full length deep: its regions hardly move
  * (the crack is thin), but its outline does, by the whole depth, in the one step where it is cut. Here, below
- * g = until (per slot), the slot is cut off at g / until of its depth ({@link RingPlan#atClipped}: a line square
- * to its first wall, the walls shortened, their directions kept), so its end travels the depth D over that g range
- * at D / until per unit g. until = D / ({@value #RATE} × H) with H the outline Hausdorff distance of a and b: the
- * end moves by at most {@value #RATE} × H × Δg, the even rate's {@value #RATE} times (a step of 0.01 moves it
- * 0.02 H), within {@link #EARLIEST} ≤ until ≤ {@link #LATEST}. A slot whose clipped ring is not simple at any of
- * the plan-time probes keeps its full depth (the previous behaviour). Immutable and thread-safe.
+ * g = {@value #LATEST}, the slot is cut off at g / {@value #LATEST} of its depth ({@link RingPlan#atClipped}: a
+ * line square to its first wall, the walls shortened, their directions kept), so its end travels its depth D over
+ * that range, at D / {@value #LATEST} per unit g. That is allowed only where the end then moves by at most
+ * {@value #RATE} × H per unit g, H a lower bound of the Hausdorff distance of a and b as regions (the continuity
+ * goal's yardstick: a step of 0.01 moves the end by at most 0.02 H), D the slot's largest depth over the range; a
+ * slot deeper than that (a slot that is most of what a and b differ in: H is its half-width) keeps its full depth,
+ * as does every slot of a ring whose clipped ring is not simple at one of the plan-time probes. Known limit: the
+ * slots kept deep still leave a full-length crack that is cut away at GATE (an outline jump, no region jump).
+ * Immutable and thread-safe.
  */
 final class SlotRetraction {
     /** The end's speed against the even rate H per unit g. */
     static final double RATE = 2;
 
-    /** The least g range a slot is made shallower over (a deep slot takes longer). */
-    static final double EARLIEST = 0.05;
-
-    /** The most: a slot keeps its full depth above this g, far from the other end's cuts (1 − GATE). */
+    /**
+     * A slot keeps its full depth above this g, and is made shallower at the least speed below it; far from the
+     * other end's cuts (above 1 − GATE).
+     */
     static final double LATEST = 0.9;
+
+    /** The g at which a slot's depth is measured: its largest over the range counts. */
+    private static final double[] DEPTH_AT = {0, 0.25, 0.5, 0.75, LATEST};
 
     /** Probes of the clipped ring, as fractions of until. */
     private static final double[] PROBES = {1.0 / 64, 1.0 / 16, 1.0 / 8, 0.25, 0.5, 0.75, 0.95};
@@ -55,6 +61,7 @@ final class SlotRetraction {
      * @param spikes its spikes' cuts ({@link SlotSpike.Spiked#cuts}: {v1, v2, v2, v4, mergeP, 0, 0})
      * @param a the pair's a, for H
      * @param b the pair's b
+     * @param factory the pair's factory (for JTS's verdict on large rings)
      */
     static SlotRetraction of(RingPlan plan, int[][] spikes, Polygon a, Polygon b, GeometryFactory factory) {
         if (spikes.length == 0) {
@@ -69,9 +76,13 @@ final class SlotRetraction {
         List<Double> ends = new ArrayList<>();
         for (int[] c : spikes) {
             int[] slot = {c[0], c[1], c[3]};
-            double depth = atB[c[0]].distance(atB[c[1]]); // the spike's length: the slot's depth at b
-            double end = Math.max(EARLIEST, depth / (RATE * h));
-            if (h > 0 && end <= LATEST && probesSimple(plan, new int[][] {slot}, new double[] {end}, factory)) {
+            double depth = 0;
+            for (double g : DEPTH_AT) {
+                depth = Math.max(depth, plan.slotDepth(g, slot)); // NaN (a flip at g) stays NaN: not kept
+            }
+            double end = LATEST;
+            if (h > 0 && depth / LATEST <= RATE * h && probesSimple(plan, new int[][] {slot}, new double[] {end},
+                    factory)) {
                 kept.add(slot);
                 ends.add(end);
             }

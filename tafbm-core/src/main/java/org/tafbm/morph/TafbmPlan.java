@@ -14,7 +14,8 @@ import org.tafbm.construction.Validity;
  * The TAFBM morph plan of one footprint pair, made by {@link TafbmMorpher}. Immutable and thread-safe: every
  * evaluation reads only final arrays. A regular evaluation allocates only its result (and, for rings of more
  * than {@value org.tafbm.construction.Validity#SCAN_LIMIT} vertices, JTS's {@code IsValidOp}); a fallback's
- * repair allocates working geometry as well.
+ * repair allocates working geometry as well, and so does a ring whose closed slots are being made shallower
+ * (working arrays of the ring's size; that ring is checked in full, not against the plan's boxes).
  *
  * <p>{@link #evaluate(double)} promises a valid polygon at every g:
  * <ul>
@@ -26,7 +27,8 @@ import org.tafbm.construction.Validity;
  *       the shell's ring, joined by a slit ({@link TafbmMorpher}); near the end where it is closed (g &lt; GATE, or
  *       g &gt; 1 − GATE) the ring is cut at the slit into the shell and that hole ({@link RingPlan#atCut}). A slot of
  *       a that b fills closes through a zero-width spike of b's shell or matched hole, cut away the same way for
- *       g &lt; GATE (a cut without a hole).</li>
+ *       g &lt; GATE (a cut without a hole); where the continuity goal allows, it is also made shallower below
+ *       g = 0.9, so that it is short when cut ({@link SlotRetraction}).</li>
  *   <li>Every result is checked. Where the construction is not valid, a fallback gives a valid polygon and says
  *       so ({@link MorphResult#reason()}, {@link FallbackReason}), all by the package's one repair:
  *       {@code hole-shrunk} (a hole that would cross the shell or another hole is shrunk, about a point inside

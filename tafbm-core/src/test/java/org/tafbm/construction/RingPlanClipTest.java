@@ -80,11 +80,22 @@ class RingPlanClipTest {
         Polygon got = F.createPolygon(plan.atClipped(0.5, new int[][] {s}, new double[] {0.9}));
         Polygon want = read("POLYGON ((0 0, 40 0, 40 20, 0 20, 0 12, 27.9 12, 27.9 8, 0 8, 0 0))");
         assertSame(got, want);
+        // SlotSpike gives the end wall's first corner beyond the jog, (31 11): the wall is still the longest side
+        int[] spiked = {vertex(plan, 0, 12), vertex(plan, 31, 11), vertex(plan, 0, 8)};
+        assertSame(F.createPolygon(plan.atClipped(0.5, new int[][] {spiked}, new double[] {0.9})), want);
         // 30.5 m: only the jog's tip is cut
         Polygon tip = F.createPolygon(plan.atClipped(0.5, new int[][] {s}, new double[] {30.5 / 31}));
         Polygon tipWant = read("POLYGON ((0 0, 40 0, 40 20, 0 20, 0 12, 30 12, 30 11, 30.5 11, 30.5 9, 30 9, 30 8, "
                 + "0 8, 0 0))");
         assertSame(tip, tipWant);
+    }
+
+    /** Two slots whose runs share vertices are refused, not cut into a ring that crosses itself. */
+    @Test
+    void overlappingSlotsAreRefused() throws Exception {
+        RingPlan plan = identity(read(SLOT));
+        assertThatThrownBy(() -> plan.atClipped(0.5, new int[][] {slot(plan), slot(plan)}, new double[] {0.5, 0.5}))
+                .isInstanceOf(IllegalArgumentException.class).hasMessageContaining("slot 1");
     }
 
     @Test

@@ -72,8 +72,8 @@ class SlotRetractionTest {
 
     /**
      * A 40 × 20 m block with a 4 m wide, 16 m deep slot from its west side and a 10 × 8 m annex on its east side
-     * that b (the block) drops: Hausdorff(a, b) is the annex's 10 m, so the slot may retract at 2 × 10 m per unit g
-     * (over g &lt; 0.8). Its walls keep their directions: every corner stays right.
+     * that b (the block) drops: Hausdorff(a, b) is the annex's 10 m, so the slot may get shallower at up to 2 × 10 m
+     * per unit g; it does at 16 m / 0.9 below g = 0.9. Its walls keep their directions: every corner stays right.
      */
     @Test
     void aSlotInABuildingThatLosesMoreRetractsKeepingItsRightAngles() {
