@@ -14,8 +14,7 @@ import org.tafbm.construction.Validity;
  * The TAFBM morph plan of one footprint pair, made by {@link TafbmMorpher}. Immutable and thread-safe: every
  * evaluation reads only final arrays. A regular evaluation allocates only its result (and, for rings of more
  * than {@value org.tafbm.construction.Validity#SCAN_LIMIT} vertices, JTS's {@code IsValidOp}); a fallback's
- * repair allocates working geometry as well, and so does a ring whose closed slots are being made shallower
- * (working arrays of the ring's size; that ring is checked in full, not against the plan's boxes).
+ * repair allocates working geometry as well.
  *
  * <p>{@link #evaluate(double)} promises a valid polygon at every g:
  * <ul>
@@ -27,8 +26,7 @@ import org.tafbm.construction.Validity;
  *       the shell's ring, joined by a slit ({@link TafbmMorpher}); near the end where it is closed (g &lt; GATE, or
  *       g &gt; 1 − GATE) the ring is cut at the slit into the shell and that hole ({@link RingPlan#atCut}). A slot of
  *       a that b fills closes through a zero-width spike of b's shell or matched hole, cut away the same way for
- *       g &lt; GATE (a cut without a hole); where the continuity goal allows, it is also made shallower below
- *       g = 0.9, so that it is short when cut ({@link SlotRetraction}).</li>
+ *       g &lt; GATE (a cut without a hole).</li>
  *   <li>Every result is checked. Where the construction is not valid, a fallback gives a valid polygon and says
  *       so ({@link MorphResult#reason()}, {@link FallbackReason}), all by the package's one repair:
  *       {@code hole-shrunk} (a hole that would cross the shell or another hole is shrunk, about a point inside
@@ -51,9 +49,6 @@ public final class TafbmPlan extends PairPlan {
     /** The shell plan's cuts ({@link RingPlan#atCut}) of courtyard gates closing at b and opening from a. */
     private final int[][] closing;
     private final int[][] opening;
-    /** The shell's and each matched hole's closed slots made shallower near b (null: none). */
-    private final SlotRetraction shellRetraction;
-    private final SlotRetraction[] holeRetractions;
 
     TafbmPlan(Polygon a, Polygon b, RingPlan shell, List<MatchedHole> matchedHoles, List<OneSidedHole> oneSidedHoles,
             int[][] closing, int[][] opening, double matchRadius, double angleTolerance) {
@@ -72,17 +67,6 @@ public final class TafbmPlan extends PairPlan {
         for (int j = 0; j < this.oneSidedHoles.length; j++) {
             holeCentres[this.matchedHoles.length + j] = this.oneSidedHoles[j].centre();
         }
-        this.shellRetraction = SlotRetraction.of(shell, spikesOf(closing), a, b, factory);
-        this.holeRetractions = new SlotRetraction[this.matchedHoles.length];
-        for (int i = 0; i < this.matchedHoles.length; i++) {
-            MatchedHole h = this.matchedHoles[i];
-            holeRetractions[i] = SlotRetraction.of(h.plan(), h.spikes(), a, b, factory);
-        }
-    }
-
-    /** The cuts that are slots' spikes (a seventh entry 0), not gates. */
-    private static int[][] spikesOf(int[][] cuts) {
-        return java.util.Arrays.stream(cuts).filter(c -> c.length >= 7 && c[6] == 0).toArray(int[][]::new);
     }
 
     /**
@@ -151,15 +135,6 @@ public final class TafbmPlan extends PairPlan {
         return slots;
     }
 
-    /** Closed slots that are also made shallower near b ({@link SlotRetraction}), of {@link #closedSlots()}. */
-    int retractingSlots() {
-        int n = shellRetraction == null ? 0 : shellRetraction.slots();
-        for (SlotRetraction r : holeRetractions) {
-            n += r == null ? 0 : r.slots();
-        }
-        return n;
-    }
-
     /** Courtyards whose gate opens: holes of a that are notches in b; holes of the result for g &gt; 1 − GATE. */
     public int openingGates() {
         return opening.length;
@@ -191,11 +166,8 @@ public final class TafbmPlan extends PairPlan {
         }
         int[][] shut = shutAt(g);
         Coordinate[][] cut = shut == null ? null : shell.atCut(g, shut);
-        // a ring with slots cut shallower is not the plan's ring vertex for vertex: checked without its boxes
-        boolean clipped = shut == null && shellRetraction != null && shellRetraction.active(g);
-        Coordinate[] outer = clipped ? shellRetraction.at(shell, g) : shut == null ? shell.at(g)
-                : cut == null ? null : cut[0];
-        if (outer == null || !(clipped ? Validity.isSimpleShell(outer, factory) : shell.isSimple(outer, factory))) {
+        Coordinate[] outer = shut == null ? shell.at(g) : cut == null ? null : cut[0];
+        if (outer == null || !shell.isSimple(outer, factory)) {
             return ValidityRepair.nearerEnd(a, b, g);
         }
         LinearRing shellRing = ring(outer);
@@ -242,10 +214,8 @@ public final class TafbmPlan extends PairPlan {
     private boolean matchedHolesAt(double g, Coordinate[][] rings) {
         boolean broken = false;
         for (int i = 0; i < matchedHoles.length; i++) {
-            boolean clipped = g >= GATE && holeRetractions[i] != null && holeRetractions[i].active(g);
-            Coordinate[] c = clipped ? holeRetractions[i].at(matchedHoles[i].plan(), g) : matchedHoles[i].at(g);
-            if (c == null || !(clipped ? Validity.isSimpleShell(c, factory)
-                    : matchedHoles[i].plan().isSimple(c, factory))) {
+            Coordinate[] c = matchedHoles[i].at(g);
+            if (c == null || !matchedHoles[i].plan().isSimple(c, factory)) {
                 broken = true;
                 rings[i] = copy(g >= 0.5 ? matchedHoles[i].ofA() : matchedHoles[i].ofB()); // results own their points
             } else {

@@ -337,7 +337,7 @@ public final class PlanSplit {
         }
         RingPlan plain = RingPlan.of(match(p.shellA, p.shellB, null, p.radius, OPTIONS.angleTolerance(), none), null,
                 RingPlan.Pin.CENTRE, p.centre, none);
-        return SlotSpike.steadier(plan, plain) ? new ValidityRepair.ShellMatch(plan, p.radius,
+        return SlotSpike.steadier(plan, plain, SlotSpike.enough(p.f, p.shellA, p.shellB, false)) ? new ValidityRepair.ShellMatch(plan, p.radius,
                 OPTIONS.angleTolerance(), none) : null;
     }
 
@@ -365,7 +365,8 @@ public final class PlanSplit {
             SlotSpike.Spiked spikes = SlotSpike.of(p.f, ca, cb, true);
             RingPlan spiked = spikes == null ? null : RingPlan.of(match(ca, spikes.ring(), spikes.forced(), radius,
                     OPTIONS.angleTolerance(), shift), null, RingPlan.Pin.CENTRE, centre, shift);
-            boolean use = spiked != null && ValidityRepair.probesValid(spiked, p.f) && SlotSpike.steadier(spiked, plan);
+            boolean use = spiked != null && ValidityRepair.probesValid(spiked, p.f)
+                    && SlotSpike.steadier(spiked, plan, SlotSpike.enough(p.f, ca, cb, true));
             matched.add(new TafbmPlan.MatchedHole(use ? spiked : plan, Rings.closed(ca, false),
                     Rings.closed(cb, false), use ? spikes.cuts(spiked) : new int[0][]));
         }
