@@ -43,6 +43,13 @@ public final class RingPlan {
     private final double[] p;
     private final double[] q;
     private final boolean[] emit;
+    /**
+     * What {@link #firstPass} and {@link #at} read of side i, interleaved at {@code STRIDE * i} (one array read in
+     * order instead of eight, which matters when a renderer walks many plans): dirAx, dirAy, dirBx, dirBy, p, q,
+     * then turns and emit as 1 or 0.
+     */
+    private final double[] packed;
+    private static final int STRIDE = 8;
     private final int outCount;
     /** The pinned side's start: a plan vertex that moves on a straight line, at pinA in a and pinB in b. */
     private final int pin;
@@ -94,6 +101,11 @@ public final class RingPlan {
             }
         }
         this.outCount = count;
+        this.packed = new double[STRIDE * n];
+        for (int i = 0; i < n; i++) {
+            double[] side = {dirAx[i], dirAy[i], dirBx[i], dirBy[i], p[i], q[i], turns[i] ? 1 : 0, emit[i] ? 1 : 0};
+            System.arraycopy(side, 0, packed, STRIDE * i, STRIDE);
+        }
         this.pin = pin;
         this.pinAx = pinA.x;
         this.pinAy = pinA.y;
@@ -509,10 +521,11 @@ public final class RingPlan {
                 continue; // a side that has all but vanished (g near 0 or 1): its end merges into its start
             }
             // (a vanished side whose start was left out as collinear keeps its end instead: that is the corner)
-            if (emit[i] && written < outCount) {
+            boolean emits = packed[STRIDE * i + 7] != 0;
+            if (emits && written < outCount) {
                 out[written++] = new Coordinate(x, y);
             }
-            startWritten = emit[i];
+            startWritten = emits;
         }
         return closed(out, written);
     }
@@ -686,11 +699,15 @@ public final class RingPlan {
         double mxy = 0;
         double myy = 0;
         double[] u = scratch(3 * n + 2);
-        for (int i = 0; i < n; i++) {
-            double inv = inverseNorm(i, g, h);
-            double ux = (g * dirAx[i] + h * dirBx[i]) * inv;
-            double uy = (g * dirAy[i] + h * dirBy[i]) * inv;
-            double l = p[i] + q[i] * g;
+        double[] d = packed;
+        for (int i = 0, k = 0; i < n; i++, k += STRIDE) {
+            double vx = g * d[k] + h * d[k + 2];
+            double vy = g * d[k + 1] + h * d[k + 3];
+            // a side that turns is normalized (nlerp); one that does not keeps the lerp (its norm times 1, exactly)
+            double inv = d[k + 6] != 0 ? 1 / Math.sqrt(vx * vx + vy * vy) : 1;
+            double ux = vx * inv;
+            double uy = vy * inv;
+            double l = d[k + 4] + d[k + 5] * g;
             u[3 * i] = ux;
             u[3 * i + 1] = uy;
             u[3 * i + 2] = l;
@@ -725,16 +742,6 @@ public final class RingPlan {
             SCRATCH.set(s);
         }
         return s;
-    }
-
-    /** 1 / |side i's interpolated direction at g| (h = 1 − g) for a side that turns (normalized lerp), else 1. */
-    private double inverseNorm(int i, double g, double h) {
-        if (!turns[i]) {
-            return 1;
-        }
-        double ux = g * dirAx[i] + h * dirBx[i];
-        double uy = g * dirAy[i] + h * dirBy[i];
-        return 1 / Math.sqrt(ux * ux + uy * uy);
     }
 
     /** The ring closed after its first {@code written} vertices, dropping the ones that merged into the start. */
