@@ -289,15 +289,29 @@ public final class Validity {
         double s = 0; // twice the signed area, summed as Rings.signedArea does
         double x0 = r[0].x;
         double y0 = r[0].y;
+        // each vertex read once: side i is p q, the next side q t (t wraps to r[1], past the closing vertex)
+        Coordinate p = r[0];
+        Coordinate q = r[1];
+        double px = x0;
+        double py = y0;
+        double qx = q.x;
+        double qy = q.y;
         for (int i = 0; i < n; i++) {
-            Coordinate p = r[i];
-            Coordinate q = r[i + 1];
-            inBoxes &= !(p.x < boxes[4 * i] || p.y < boxes[4 * i + 1] || p.x > boxes[4 * i + 2]
-                    || p.y > boxes[4 * i + 3]);
-            if (p.equals2D(q) || foldsBack(p, q, r[i + 2 <= n ? i + 2 : 1])) {
-                return NOT_SIMPLE;
+            Coordinate t = r[i + 2 <= n ? i + 2 : 1];
+            double tx = t.x;
+            double ty = t.y;
+            // | rather than ||: a vertex is nearly always inside, and one branch predicts better than four
+            inBoxes &= !(px < boxes[4 * i] | py < boxes[4 * i + 1] | px > boxes[4 * i + 2] | py > boxes[4 * i + 3]);
+            if (px == qx && py == qy || foldsBack(qx - px, qy - py, tx - qx, ty - qy) && collinear(p, q, t)) {
+                return NOT_SIMPLE; // (p.equals2D(q): the same comparisons)
             }
-            s += (p.x - x0) * (q.y - y0) - (q.x - x0) * (p.y - y0);
+            s += (px - x0) * (qy - y0) - (qx - x0) * (py - y0);
+            p = q;
+            px = qx;
+            py = qy;
+            q = t;
+            qx = tx;
+            qy = ty;
         }
         if (!(s / 2 > 0)) {
             return NOT_SIMPLE;
@@ -310,14 +324,22 @@ public final class Validity {
 
     /** Adjacent sides p0p1, p1p2 fold back onto each other: collinear and opposite. */
     private static boolean foldsBack(Coordinate p0, Coordinate p1, Coordinate p2) {
-        // only a turn of nearly 180° needs the robust predicate; the plain cross product settles every other corner
-        double ux = p1.x - p0.x;
-        double uy = p1.y - p0.y;
-        double vx = p2.x - p1.x;
-        double vy = p2.y - p1.y;
+        return foldsBack(p1.x - p0.x, p1.y - p0.y, p2.x - p1.x, p2.y - p1.y) && collinear(p0, p1, p2);
+    }
+
+    /**
+     * The plain test before {@link #foldsBack(Coordinate, Coordinate, Coordinate)}'s robust one, on the sides' vectors
+     * u = p1 − p0, v = p2 − p1: false when the sides surely do not fold back (a turn not of nearly 180°).
+     */
+    private static boolean foldsBack(double ux, double uy, double vx, double vy) {
         // (& rather than &&: both plain tests are cheap, and right angles make the sign of the first a coin toss)
         return ux * vx + uy * vy < 0 & Math.abs(ux * vy - uy * vx) <= 1e-9 * (Math.abs(ux) + Math.abs(uy))
-                * (Math.abs(vx) + Math.abs(vy)) && Orientation.index(p0, p1, p2) == Orientation.COLLINEAR;
+                * (Math.abs(vx) + Math.abs(vy));
+    }
+
+    /** p0, p1, p2 on one line, by JTS's robust predicate (asked only for a turn of nearly 180°). */
+    private static boolean collinear(Coordinate p0, Coordinate p1, Coordinate p2) {
+        return Orientation.index(p0, p1, p2) == Orientation.COLLINEAR;
     }
 
     /** Whether a closed ring of any orientation is simple: non-adjacent sides disjoint, no side folding back. */

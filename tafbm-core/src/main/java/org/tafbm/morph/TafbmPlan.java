@@ -174,7 +174,7 @@ public final class TafbmPlan extends PairPlan {
         int courtyards = cut == null ? 0 : cut.length - 1;
         int holes = matchedHoles.length + oneSidedHoles.length + courtyards;
         if (holes == 0) {
-            return MorphResult.ok(factory.createPolygon(shellRing), g);
+            return MorphResult.ok(factory.createPolygon(shellRing, NO_HOLES), g);
         }
         Coordinate[][] rings = new Coordinate[holes][];
         for (int k = 0; k < courtyards; k++) {
@@ -233,6 +233,12 @@ public final class TafbmPlan extends PairPlan {
         }
         return ValidityRepair.fitHoles(factory, shellRing, rings, centres, g);
     }
+
+    /**
+     * The holes of a hole-free result, shared: JTS's Polygon makes a new empty array for null holes (Polygon's
+     * constructor, jts-core 1.20), and an empty array cannot change.
+     */
+    private static final LinearRing[] NO_HOLES = new LinearRing[0];
 
     private Polygon polygon(LinearRing shellRing, Coordinate[][] rings) {
         LinearRing[] holes = new LinearRing[rings.length];
