@@ -79,7 +79,8 @@ class MapMorpherRealDataTest {
     void nothingPopsNothingJumpsEverythingValid() {
         assertThat(report.pops()).as("pops %s", report.popExamples()).isZero();
         assertThat(report.rows()).allSatisfy(r -> assertThat(r.invalid()).isZero());
-        // the contract: at most 0.2% of feature steps jump; measured 6 of 12,480 (single steps of 1:1 pairs)
+        // the contract: at most 0.2% of feature steps jump; measured 11 of 12,480 (the step g = 0 -> 0.05 of 1:1 pairs:
+        // 3 gates that shut, 7 slots' cracks cut away, 1 courtyard b drops)
         assertThat(report.jumps()).isLessThanOrEqualTo(report.steps() / 500);
         assertThat(report.steps()).isEqualTo((558 + 66) * 20);
     }
@@ -87,7 +88,7 @@ class MapMorpherRealDataTest {
     /**
      * The largest feature step is ranked over features whose ends differ: 417449182 is the same building at both
      * scales (ends 6e-11 m apart), and a rounding-size step over that was reported as the map's largest, 655 x.
-     * Measured 22.1 x: 416821371's slot crack, cut away below g = 1/256.
+     * Measured 22.5 x: 416821229's slot crack, cut away below g = 1/256.
      */
     @Test
     void theLargestStepIsOfAFeatureThatChanges() {
