@@ -161,7 +161,8 @@ public final class MapEvaluation {
 
     /**
      * The largest feature step relative to Δg × its ends' difference (see the class doc), over the features whose
-     * ends differ by more than {@link #END_TOLERANCE}.
+     * ends' difference (a Hausdorff distance for 1:1, a symmetric difference area for n:1) exceeds
+     * {@link #END_TOLERANCE}.
      */
     public double maxStep() {
         return maxStep;

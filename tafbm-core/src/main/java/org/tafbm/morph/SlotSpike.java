@@ -42,14 +42,16 @@ import org.tafbm.construction.RingPlan;
  * bend C, where the inner leg's centre line meets the outer one's, C matched to the walls' corners; one whose end
  * wall is a ragged chain of up to {@value #RAGGED} sides gets a spike square to b's side with walls within
  * {@value #LOOSE}° of it (one within {@value #STRAIGHT}°), neither running on far along b's side past the mouth.
- * Either way its length |PT| must
+ * Either way its length |PT| (|PC| + |CT| for a bent spike) must
  * exceed {@value #ASPECT} × its width (area / length, or twice the walls' largest distance from the centre line),
  * its mouth must be narrower than its length / {@value #MOUTH} (so a sliver along a whole side of b is no slot),
- * PT must run inside it, and P must lie inside a side of b, except where b's mouth bends at one corner of b off a's
+ * the spike (P-T, or P-C-T) must run inside it, its walls must reach at least half way to the mouth, and P must lie
+ * inside a side of b, except where b's mouth bends at one corner of b off a's
  * ring (b's notch a V): there P is that corner (a cut that keeps it), matched to the slot's first vertex of a off b's
  * ring, so each side of the V keeps the wall of a beside it instead of growing from nothing. The caller keeps the
- * spiked plan only when it is simple at the plan-time probes and {@link #steadier} than the plain one; rings of more
- * than {@value #MAX_VERTICES} vertices are not searched. Stateless.
+ * spiked plan only when it is simple at the plan-time probes and {@link #steadier} than the plain one (which must
+ * not be steady enough without it, {@link #enough}); rings of more than {@value #MAX_VERTICES} vertices are not
+ * searched. Stateless.
  */
 final class SlotSpike {
     /**
@@ -97,17 +99,20 @@ final class SlotSpike {
      * the slot's length to an outline measure at coarser steps of g).
      */
     static boolean steadier(RingPlan spiked, RingPlan plain, double enough) {
+        Coordinate[][] rp = rings(plain); // null: the plain plan has no answer somewhere, its step is infinite
+        double plainStep = rp == null ? Double.POSITIVE_INFINITY : largestStep(rp, Double.POSITIVE_INFINITY);
+        if (!(plainStep > enough)) {
+            return false; // steady enough without a spike: the spiked plan is not evaluated at all
+        }
         Coordinate[][] rs = rings(spiked);
-        Coordinate[][] rp = rings(plain);
         if (rs == null) {
             return false; // the spiked plan has no answer somewhere: its step is infinite
         }
         if (rp == null) {
             return true;
         }
-        double plainStep = largestStep(rp, Double.POSITIVE_INFINITY);
         // the spiked plan's steps are measured only until one reaches the plain plan's largest
-        return plainStep > enough && largestStep(rs, plainStep) < plainStep;
+        return largestStep(rs, plainStep) < plainStep;
     }
 
     /**

@@ -77,14 +77,15 @@ import org.tafbm.matching.SideMatching;
  * through another courtyard (a slit from hole to hole) is not joined. Where the gate has shut (g &lt; GATE), the
  * side that closes it is shorter than GATE times the mouth's width and its direction is not kept. A slot whose spike
  * does not fit or is not kept (the spiked plan folds at a probe, or moves more between neighbouring g than the plain
- * one, or the plain one's steps stay within 2.5 × 0.01 × Hausdorff(a, b), as a cut-away spike is a jump of the slot's
- * length to an outline measure at g = 0 → 0.05; rings over 256 vertices are not searched) is shortened along its length
- * as the paper's sides shrink, so its end travels the slot's length while Hausdorff(a, b) sees only its half-width:
- * steps between neighbouring g would reach 4 to 8 × 0.01 × Hausdorff(a, b). Slots are found straight, with one bend
- * (416820296, 4.09 before), with jogs at the end wall's corners (416821229, 3.71) or with a ragged end wall (417551092,
- * 3.54); the worst step on the NLS pairs is now 2.98 (416819772 at g = 0), none of the 574 above 3 (416821371's 64 m
- * courtyard arm went from 7.87 to 1.77, 416821422's short one from 4.99 to 2.48, 416819820's 68 m notch, whose spike
- * starts at the tip of b's V, from 7.82 to 1.91). Finding the slots costs an overlay per ring pair at plan time (where
+ * one, or the plain one's steps stay within 2.5 × 0.01 × the rings' region Hausdorff distance ({@code
+ * SlotSpike.enough}), as a cut-away spike is a jump of the slot's length to an outline measure at g = 0 → 0.05; rings
+ * over 256 vertices are not searched) is shortened along its length as the paper's sides shrink, so its end travels
+ * the slot's length while Hausdorff(a, b) sees only its half-width: steps between neighbouring g would reach 4 to 8 ×
+ * 0.01 × Hausdorff(a, b). Slots are found straight, with one bend (416820296, 4.09 before), with jogs at the end
+ * wall's corners (416821229, 3.71) or with a ragged end wall (417551092, 3.54); the worst step on the NLS pairs is
+ * now 2.98 (416819772 at g = 0), none of the 574 above 3 (416821371's 64 m courtyard arm went from 7.87 to 1.77,
+ * 416821422's short one from 4.99 to 2.48, 416819820's 68 m notch, whose spike starts at the tip of b's V, from 7.82
+ * to 1.91). Finding the slots costs an overlay per ring pair at plan time (where
  * a has two vertices in a pocket of b), and a spiked ring 2 × 99 evaluations.
  */
 public final class TafbmMorpher implements MorphStrategy {
