@@ -32,21 +32,13 @@ import org.tafbm.matching.SideMatching;
  * </ul>
  */
 public final class RingPlan {
-    /** Per side, its unit direction at g = 1 (in a) and its target direction at g = 0. */
-    private final double[] dirAx;
-    private final double[] dirAy;
-    private final double[] dirBx;
-    private final double[] dirBy;
-    /** Per side, whether its direction changes with g (then it is normalized at each g). */
-    private final boolean[] turns;
-    /** Per side, its length λ_i(g) = p_i + q_i·g (eq. 10-13 before the closure correction). */
-    private final double[] p;
-    private final double[] q;
+    /** Per side, whether the vertex at its end is a corner of the result (not collinear at every g). */
     private final boolean[] emit;
     /**
-     * What {@link #firstPass} and {@link #at} read of side i, interleaved at {@code STRIDE * i} (one array read in
-     * order instead of eight, which matters when a renderer walks many plans): dirAx, dirAy, dirBx, dirBy, p, q,
-     * then turns and emit as 1 or 0.
+     * Per side i, interleaved at {@code STRIDE * i} (one array read in order, which matters when a renderer walks
+     * many plans): its unit direction at g = 1 (in a) dirAx, dirAy and its target direction at g = 0 dirBx,
+     * dirBy; its length λ_i(g) = p_i + q_i·g as p, q (eq. 10-13 before the closure correction); whether its
+     * direction changes with g (then it is normalized at each g) and {@link #emit}, as 1 or 0.
      */
     private final double[] packed;
     private static final int STRIDE = 8;
@@ -80,13 +72,13 @@ public final class RingPlan {
         subset = java.util.Arrays.copyOf(sides.subset, n);
         this.startB = startB;
         this.sizeB = sizeB;
-        dirAx = java.util.Arrays.copyOf(sides.dirAx, n);
-        dirAy = java.util.Arrays.copyOf(sides.dirAy, n);
-        dirBx = java.util.Arrays.copyOf(sides.dirBx, n);
-        dirBy = java.util.Arrays.copyOf(sides.dirBy, n);
-        p = java.util.Arrays.copyOf(sides.p, n);
-        q = java.util.Arrays.copyOf(sides.q, n);
-        turns = new boolean[n];
+        double[] dirAx = sides.dirAx;
+        double[] dirAy = sides.dirAy;
+        double[] dirBx = sides.dirBx;
+        double[] dirBy = sides.dirBy;
+        double[] p = sides.p;
+        double[] q = sides.q;
+        boolean[] turns = new boolean[n];
         emit = new boolean[n];
         int count = 0;
         for (int i = 0; i < n; i++) {
@@ -102,9 +94,15 @@ public final class RingPlan {
         }
         this.outCount = count;
         this.packed = new double[STRIDE * n];
-        for (int i = 0; i < n; i++) {
-            double[] side = {dirAx[i], dirAy[i], dirBx[i], dirBy[i], p[i], q[i], turns[i] ? 1 : 0, emit[i] ? 1 : 0};
-            System.arraycopy(side, 0, packed, STRIDE * i, STRIDE);
+        for (int i = 0, k = 0; i < n; i++, k += STRIDE) {
+            packed[k] = dirAx[i];
+            packed[k + 1] = dirAy[i];
+            packed[k + 2] = dirBx[i];
+            packed[k + 3] = dirBy[i];
+            packed[k + 4] = p[i];
+            packed[k + 5] = q[i];
+            packed[k + 6] = turns[i] ? 1 : 0;
+            packed[k + 7] = emit[i] ? 1 : 0;
         }
         this.pin = pin;
         this.pinAx = pinA.x;
@@ -174,7 +172,7 @@ public final class RingPlan {
      * null or its ring has not the regular {@code outCount + 1} coordinates.
      */
     private boolean regularAt(double g, double[] xy) {
-        int n = p.length;
+        int n = source.length;
         double h = 1 - g;
         double[] u = firstPass(g, h);
         double cx = u[3 * n];
@@ -496,7 +494,7 @@ public final class RingPlan {
      * more than 1,024 sides allocate a fresh one).
      */
     public Coordinate[] at(double g) {
-        int n = p.length;
+        int n = source.length;
         double h = 1 - g;
         double[] u = firstPass(g, h);
         double cx = u[3 * n];
@@ -582,7 +580,7 @@ public final class RingPlan {
      * hole (rings holds the holes of the other cuts, in order). Allocates working arrays of the plan's size.
      */
     public Coordinate[][] atCut(double g, int[][] cuts) {
-        int n = p.length;
+        int n = source.length;
         double[] xs = new double[n];
         double[] ys = new double[n];
         if (!positions(g, xs, ys)) {
@@ -630,14 +628,19 @@ public final class RingPlan {
         return rings;
     }
 
-    /** Whether a cut leaves a hole: a slit's does, a spike's (a seventh entry 0) does not. */
-    private static boolean hasHole(int[] cut) {
+    /**
+     * Whether a cut of {@link #atCut} leaves a hole: a slit's does, a spike's (a seventh entry 0) does not.
+     *
+     * @param cut the cut's entries
+     * @return true for a slit
+     */
+    public static boolean hasHole(int[] cut) {
         return cut.length < 7 || cut[6] != 0;
     }
 
     /** The closed ring through the listed plan vertices, without collinear (non-junction) or vanished ones. */
     private Coordinate[] ringOf(int[] order, int size, double[] xs, double[] ys, boolean[] junction) {
-        int n = p.length;
+        int n = source.length;
         java.util.List<Coordinate> out = new java.util.ArrayList<>(size + 1);
         for (int k = 0; k < size; k++) {
             int v = order[k];
@@ -662,7 +665,7 @@ public final class RingPlan {
 
     /** Every plan vertex's position at g (vertex i starts side i) into xs, ys; false when a side would flip. */
     private boolean positions(double g, double[] xs, double[] ys) {
-        int n = p.length;
+        int n = source.length;
         double h = 1 - g;
         double[] u = firstPass(g, h);
         double cx = u[3 * n];
@@ -692,7 +695,7 @@ public final class RingPlan {
      * λ'_i = λ_i(1 − u_iᵀc) that closes the ring.
      */
     private double[] firstPass(double g, double h) {
-        int n = p.length;
+        int n = source.length;
         double ex = 0;
         double ey = 0;
         double mxx = 0;

@@ -115,7 +115,7 @@ public final class TafbmPlan extends PairPlan {
     public int closingGates() {
         int gates = 0;
         for (int[] c : closing) {
-            gates += c.length < 7 || c[6] != 0 ? 1 : 0; // a slot's spike (SlotSpike) is cut too, but is no gate
+            gates += RingPlan.hasHole(c) ? 1 : 0; // a slot's spike (SlotSpike) is cut too, but is no gate
         }
         return gates;
     }
@@ -127,7 +127,7 @@ public final class TafbmPlan extends PairPlan {
     public int closedSlots() {
         int slots = 0;
         for (int[] c : closing) {
-            slots += c.length >= 7 && c[6] == 0 ? 1 : 0;
+            slots += RingPlan.hasHole(c) ? 0 : 1;
         }
         for (MatchedHole h : matchedHoles) {
             slots += h.spikes().length;
