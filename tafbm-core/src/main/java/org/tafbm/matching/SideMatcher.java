@@ -91,9 +91,13 @@ public final class SideMatcher {
         }
         int n = a.length;
         int m = b.length;
+        // each side of a's length and direction once: the arc positions, the dominant rotation and eq. 7 use them
+        double[] len = new double[n];
+        double[] dir = new double[n];
+        sides(a, len, dir);
         double[] cum = new double[n + 1];
         for (int i = 0; i < n; i++) {
-            cum[i + 1] = cum[i] + a[i].distance(a[(i + 1) % n]);
+            cum[i + 1] = cum[i] + len[i];
         }
         double perimeter = cum[n];
         double eps = 1e-9 * perimeter;
@@ -132,7 +136,17 @@ public final class SideMatcher {
         }
         // 3. keep a longest increasing run; re-place the others between their neighbours
         placeOutOfRun(a, b, cum, j0, origin, t, keepRun(t, dist, j0));
-        return build(a, b, cum, j0, origin, t, eps);
+        return build(a, b, cum, len, dir, j0, origin, t, eps);
+    }
+
+    /** Per side of r (from vertex i to the next): its length and its direction, as atan2 gives it. */
+    private static void sides(Coordinate[] r, double[] len, double[] dir) {
+        for (int i = 0; i < r.length; i++) {
+            Coordinate p = r[i];
+            Coordinate q = r[(i + 1) % r.length];
+            len[i] = p.distance(q);
+            dir[i] = Math.atan2(q.y - p.y, q.x - p.x);
+        }
     }
 
     /** Per b vertex, the arc position on a of its split point and its distance to it (step 1 of the class doc). */
@@ -197,8 +211,8 @@ public final class SideMatcher {
         }
     }
 
-    private SideMatching build(Coordinate[] a, Coordinate[] b, double[] cum, int j0, double origin, double[] t,
-            double eps) {
+    private SideMatching build(Coordinate[] a, Coordinate[] b, double[] cum, double[] lenA, double[] dirA, int j0,
+            double origin, double[] t, double eps) {
         int m = b.length;
         Cut cut = Cut.of(a, cum, origin, t, eps);
         Coordinate[] bv = new Coordinate[m];
@@ -208,15 +222,16 @@ public final class SideMatcher {
         int na = cut.vertices.length;
         int[] subset = new int[na];
         boolean[] hom = new boolean[na];
-        double rotation = dominantRotation(a, bv);
+        double[] lenB = new double[m];
+        double[] dirB = new double[m];
+        sides(bv, lenB, dirB);
+        double rotation = dominantRotation(orientation(lenA, dirA), orientation(lenB, dirB));
         for (int j = 0; j < m; j++) {
             int end = j + 1 < m ? cut.split[j + 1] : na;
-            double beta = Math.atan2(bv[(j + 1) % m].y - bv[j].y, bv[(j + 1) % m].x - bv[j].x);
+            double beta = dirB[j];
             for (int i = cut.split[j]; i < end; i++) {
                 subset[i] = j;
-                Coordinate p = a[cut.source[i]];
-                Coordinate q = a[(cut.source[i] + 1) % a.length];
-                double alpha = Math.atan2(q.y - p.y, q.x - p.x);
+                double alpha = dirA[cut.source[i]];
                 hom[i] = Math.abs(wrap(alpha + rotation - beta)) <= angleTolerance; // eq. 7, after rotation
             }
         }
@@ -332,8 +347,11 @@ public final class SideMatcher {
      * eq. 7 meaningful when b is turned against a by more than δ (another source, a re-squared generalization).
      */
     public static double dominantRotation(Coordinate[] a, Coordinate[] b) {
-        double[] oa = orientation(a);
-        double[] ob = orientation(b);
+        return dominantRotation(orientation(a), orientation(b));
+    }
+
+    /** {@link #dominantRotation(Coordinate[], Coordinate[])} from the rings' {@link #orientation}s. */
+    private static double dominantRotation(double[] oa, double[] ob) {
         if (oa[1] < ORIENTED || ob[1] < ORIENTED) {
             return 0;
         }
@@ -345,14 +363,20 @@ public final class SideMatcher {
 
     /** {dominant orientation in radians modulo 90°, strength in [0, 1]}. */
     private static double[] orientation(Coordinate[] r) {
+        double[] len = new double[r.length];
+        double[] dir = new double[r.length];
+        sides(r, len, dir);
+        return orientation(len, dir);
+    }
+
+    /** {@link #orientation(Coordinate[])} from the ring's side lengths and directions ({@link #sides}). */
+    private static double[] orientation(double[] len, double[] dir) {
         double c = 0;
         double s = 0;
         double total = 0;
-        for (int i = 0; i < r.length; i++) {
-            Coordinate p = r[i];
-            Coordinate q = r[(i + 1) % r.length];
-            double l = p.distance(q);
-            double t = 4 * Math.atan2(q.y - p.y, q.x - p.x);
+        for (int i = 0; i < len.length; i++) {
+            double l = len[i];
+            double t = 4 * dir[i];
             c += l * Math.cos(t);
             s += l * Math.sin(t);
             total += l;
@@ -485,20 +509,7 @@ public final class SideMatcher {
             Arrays.fill(keep, true);
             return keep;
         }
-        java.util.Map<Double, Integer> closest = new java.util.HashMap<>();
-        closest.put(0.0, 0);
-        for (int jj = 1; jj < m; jj++) {
-            Integer other = closest.get(t[jj]);
-            if (other == null || (other != 0 && dist[(j0 + jj) % m] < dist[(j0 + other) % m])) {
-                closest.put(t[jj], jj);
-            }
-        }
-        int[] candidates = new int[closest.size()];
-        int size = 0;
-        for (int jj : closest.values()) {
-            candidates[size++] = jj;
-        }
-        Arrays.sort(candidates);
+        int[] candidates = closestPerPosition(t, dist, j0);
         double[] ct = new double[candidates.length];
         for (int k = 0; k < candidates.length; k++) {
             ct[k] = t[candidates[k]];
@@ -510,6 +521,69 @@ public final class SideMatcher {
         keep[0] = true;
         return keep;
     }
+
+    /**
+     * Per distinct split point (positions equal as {@code Double.equals} has them), the b vertex that keeps it: the
+     * first one there, unless a later one is strictly closer, while the start pair (0, at 0.0) always keeps its
+     * own; the kept indices, sorted. Sorting the indices by position's bits, then index, puts the vertices of each
+     * split point together in the order the rule takes them.
+     */
+    static int[] closestPerPosition(double[] t, double[] dist, int j0) {
+        int m = t.length;
+        long[] key = new long[m];
+        for (int jj = 0; jj < m; jj++) {
+            key[jj] = Double.doubleToLongBits(jj == 0 ? 0.0 : t[jj]); // the start pair's is 0.0 whatever t[0] is
+        }
+        int[] order = byKeyThenIndex(key);
+        int[] out = new int[m];
+        int size = 0;
+        for (int k = 0; k < m;) {
+            int holder = order[k];
+            int e = k + 1;
+            for (; e < m && key[order[e]] == key[holder]; e++) {
+                int jj = order[e];
+                if (holder != 0 && dist[(j0 + jj) % m] < dist[(j0 + holder) % m]) {
+                    holder = jj;
+                }
+            }
+            out[size++] = holder;
+            k = e;
+        }
+        int[] candidates = Arrays.copyOf(out, size);
+        Arrays.sort(candidates);
+        return candidates;
+    }
+
+    /**
+     * The indices 0..m−1 sorted by key, then index: by insertion for up to {@value #INSERTION_LIMIT} (t is mostly
+     * increasing, so nearly in order already), by a merge sort above.
+     */
+    private static int[] byKeyThenIndex(long[] key) {
+        int m = key.length;
+        int[] order = new int[m];
+        if (m > INSERTION_LIMIT) {
+            Integer[] boxed = new Integer[m];
+            for (int i = 0; i < m; i++) {
+                boxed[i] = i;
+            }
+            Arrays.sort(boxed, (x, y) -> key[x] != key[y] ? Long.compare(key[x], key[y]) : Integer.compare(x, y));
+            for (int i = 0; i < m; i++) {
+                order[i] = boxed[i];
+            }
+            return order;
+        }
+        for (int i = 0; i < m; i++) {
+            int k = i;
+            while (k > 0 && key[order[k - 1]] > key[i]) { // equal keys stay in index order
+                order[k] = order[k - 1];
+                k--;
+            }
+            order[k] = i;
+        }
+        return order;
+    }
+
+    private static final int INSERTION_LIMIT = 64;
 
     private static boolean strictlyIncreasing(double[] t) {
         for (int i = 1; i < t.length; i++) {

@@ -110,6 +110,40 @@ class SideMatcherTest {
         assertThat(s[m.sizeB()]).isEqualTo(m.sizeA());
     }
 
+    /**
+     * The b vertices that keep a shared split point, against the rule written out with a map from position to holder
+     * (as the matcher had it): the first there keeps it unless a later one is strictly closer, the start pair always
+     * keeps 0.0. Random positions with many ties, rings both below and above the insertion-sort limit, the start
+     * pair anywhere.
+     */
+    @Test
+    void sharedSplitPointsGoToTheClosestAsByTheMapRule() {
+        java.util.Random random = new java.util.Random(13);
+        for (int round = 0; round < 2_000; round++) {
+            int m = 1 + random.nextInt(round % 2 == 0 ? 12 : 150);
+            double[] t = new double[m];
+            double[] dist = new double[m];
+            for (int jj = 1; jj < m; jj++) {
+                t[jj] = random.nextInt(4) == 0 ? 0.0 : random.nextInt(1 + m / 3) * 0.5;
+            }
+            for (int j = 0; j < m; j++) {
+                dist[j] = random.nextInt(5) * 0.25; // ties in distance too
+            }
+            int j0 = random.nextInt(m);
+            java.util.Map<Double, Integer> closest = new java.util.HashMap<>();
+            closest.put(0.0, 0);
+            for (int jj = 1; jj < m; jj++) {
+                Integer other = closest.get(t[jj]);
+                if (other == null || (other != 0 && dist[(j0 + jj) % m] < dist[(j0 + other) % m])) {
+                    closest.put(t[jj], jj);
+                }
+            }
+            int[] expected = closest.values().stream().mapToInt(Integer::intValue).sorted().toArray();
+            assertThat(SideMatcher.closestPerPosition(t, dist, j0)).as("round %d, m %d", round, m)
+                    .containsExactly(expected);
+        }
+    }
+
     @Test
     void longestIncreasingIsStrictAndLongest() {
         assertThat(SideMatcher.longestIncreasing(new double[] {})).isEmpty();
