@@ -92,6 +92,13 @@ final class Gates {
     private static Coordinate[] joined(GeometryFactory f, Polygon p, Coordinate[] shell, Polygon other,
             boolean[] joined, java.util.function.IntPredicate paired, List<int[]> walls,
             List<CourtyardSlit.Slit> slits) {
+        boolean anyFree = false;
+        for (int i = 0; i < p.getNumInteriorRing() && !anyFree; i++) {
+            anyFree = !paired.test(i);
+        }
+        if (!anyFree) {
+            return shell; // every hole has a partner: no slit to find, no hole to clean
+        }
         List<Coordinate[]> holes = new ArrayList<>();
         for (int i = 0; i < p.getNumInteriorRing(); i++) {
             holes.add(Rings.cleanCcw(p.getInteriorRingN(i)));

@@ -1,6 +1,7 @@
 package org.tafbm.morph;
 
 import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.CoordinateSequence;
 import org.locationtech.jts.geom.Envelope;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.MultiPolygon;
@@ -26,6 +27,15 @@ public final class MorphInput {
      * @throws MorphInputException null, empty, not polygonal, several parts, non-finite coordinates, invalid
      */
     public static Polygon polygon(Geometry g, String role) {
+        return checked(g, role, null);
+    }
+
+    /**
+     * {@link #polygon}; when shell is not null, shell[0] is set to the polygon's shell as {@code Rings.cleanCcw}
+     * makes it where the check made it on the way (else left null), so a caller that needs it does not clean the
+     * ring again.
+     */
+    private static Polygon checked(Geometry g, String role, Coordinate[][] shell) {
         if (g == null) {
             throw new MorphInputException("null-" + role, "The " + role + " geometry is null");
         }
@@ -45,15 +55,18 @@ public final class MorphInput {
                     "The " + role + " geometry is a " + g.getGeometryType() + ", not a Polygon");
         }
         Polygon p = (Polygon) single;
-        for (Coordinate c : p.getCoordinates()) {
-            if (!Double.isFinite(c.x) || !Double.isFinite(c.y)) {
-                throw new MorphInputException("non-finite-" + role,
-                        "The " + role + " polygon has a non-finite coordinate (" + c.x + " " + c.y + ")");
-            }
+        // the rings in order, as p.getCoordinates() lists them, without copying them into one array
+        for (int r = 0; r <= p.getNumInteriorRing(); r++) {
+            finite((r == 0 ? p.getExteriorRing() : p.getInteriorRingN(r - 1)).getCoordinateSequence(), role);
         }
-        if (p.getNumInteriorRing() == 0 && p.getExteriorRing().getNumPoints() <= Validity.SCAN_LIMIT
-                && Validity.isSimpleCcwRing(Rings.closed(Rings.cleanCcw(p.getExteriorRing()), true))) {
-            return p; // the common case, without IsValidOp's cost: a simple ring once repeated points are dropped
+        if (p.getNumInteriorRing() == 0 && p.getExteriorRing().getNumPoints() <= Validity.SCAN_LIMIT) {
+            Coordinate[] clean = Rings.cleanCcw(p.getExteriorRing());
+            if (shell != null) {
+                shell[0] = clean;
+            }
+            if (Validity.isSimpleCcwRing(Rings.closed(clean, true))) {
+                return p; // the common case, without IsValidOp's cost: a simple ring once repeated points are dropped
+            }
         }
         if (p.getNumInteriorRing() > 0 && validWithHoles(p) && p.getArea() > 0) {
             return p; // the fast test is stricter than IsValidOp (rings may not touch), never looser
@@ -67,6 +80,17 @@ public final class MorphInput {
             throw new MorphInputException("zero-area-" + role, "The " + role + " polygon has zero area");
         }
         return p;
+    }
+
+    private static void finite(CoordinateSequence s, String role) {
+        for (int i = 0; i < s.size(); i++) {
+            double x = s.getX(i);
+            double y = s.getY(i);
+            if (!Double.isFinite(x) || !Double.isFinite(y)) {
+                throw new MorphInputException("non-finite-" + role,
+                        "The " + role + " polygon has a non-finite coordinate (" + x + " " + y + ")");
+            }
+        }
     }
 
     /**
@@ -97,6 +121,11 @@ public final class MorphInput {
      * @throws MorphInputException as {@link #polygon}, or {@code too-large-*} / {@code too-small-*}
      */
     public static Polygon forMorph(Geometry g, String role) {
+        return forMorph(g, role, null);
+    }
+
+    /** {@link #forMorph}, handing back the cleaned shell where the check made it (see {@link #checked}). */
+    static Polygon forMorph(Geometry g, String role, Coordinate[][] shell) {
         if (g != null && !g.isEmpty()) {
             Envelope e = g.getEnvelopeInternal();
             if (Double.isFinite(e.getMinX()) && Double.isFinite(e.getMaxX()) && Double.isFinite(e.getMinY())
@@ -104,7 +133,7 @@ public final class MorphInput {
                 checkSize(e, role); // first: an underflowing span also reads as zero area
             }
         }
-        return polygon(g, role);
+        return checked(g, role, shell);
     }
 
     /** Spans beyond this (map units) overflow the products of the area and turning tests. */

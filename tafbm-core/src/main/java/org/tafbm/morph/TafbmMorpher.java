@@ -138,8 +138,11 @@ public final class TafbmMorpher implements MorphStrategy {
      * @throws MorphInputException on bad input; IllegalArgumentException for a non-finite anchor
      */
     public TafbmPlan plan(Geometry detailed, Geometry generalized, Coordinate anchor) {
-        Polygon a = MorphInput.forMorph(detailed, "detailed");
-        Polygon b = MorphInput.forMorph(generalized, "generalized");
+        // the check cleans the shells on its way (most inputs): the same rings as cleaning a's and b's copies
+        Coordinate[][] cleanA = new Coordinate[1][];
+        Coordinate[][] cleanB = new Coordinate[1][];
+        Polygon a = MorphInput.forMorph(detailed, "detailed", cleanA);
+        Polygon b = MorphInput.forMorph(generalized, "generalized", cleanB);
         if (anchor != null && !(Double.isFinite(anchor.x) && Double.isFinite(anchor.y))) {
             throw new IllegalArgumentException("Anchor must have finite coordinates, not " + anchor);
         }
@@ -158,18 +161,17 @@ public final class TafbmMorpher implements MorphStrategy {
         Coordinate[] frames = a.getEnvelopeInternal().intersects(b.getEnvelopeInternal())
                 ? new Coordinate[] {none, moved} : new Coordinate[] {moved, none};
         // cleaned once: every candidate of the search matches the same two rings
-        Coordinate[] shellA = cleaned(a.getExteriorRing(), "detailed", "shell");
-        Coordinate[] shellB = cleaned(b.getExteriorRing(), "generalized", "shell");
+        Coordinate[] shellA = cleaned(cleanA[0], a.getExteriorRing(), "detailed", "shell");
+        Coordinate[] shellB = cleaned(cleanB[0], b.getExteriorRing(), "generalized", "shell");
         HoleMatching holes = HoleMatching.of(a, b);
         Gates gates = Gates.of(f, a, b, shellA, shellB, holes);
         // a's slots that b fills close across their width (SlotSpike); courtyard gates take precedence
         SlotSpike.Spiked spikes = gates.forced() == null ? SlotSpike.of(f, shellA, shellB, false) : null;
+        RingPlan[] plain = new RingPlan[1];
         ValidityRepair.ShellMatch spiked = spikes == null ? null : spikedShell(shellA, shellB, spikes, radius,
-                anchor, centre, frames[0], f);
-        ValidityRepair.ShellMatch shell = spiked != null ? spiked : ValidityRepair.matchShell(
-                (r, delta, shift, forced) -> ringPlan(gates.ringA(), gates.ringB(), forced ? gates.forced() : null, r,
-                        delta, anchor, centre, shift), radius, options.angleTolerance(), frames, gates.forced() != null,
-                f);
+                anchor, centre, frames[0], f, plain);
+        ValidityRepair.ShellMatch shell = spiked != null ? spiked : matchShell(gates, shellA, shellB, plain[0], radius,
+                anchor, centre, frames, f);
         List<TafbmPlan.MatchedHole> matched = matchHoles(holes, a, b, shell.shift());
         List<OneSidedHole> oneSided = holes.oneSided(a, b, TafbmMorpher::cw, gates.joinedA(), gates.joinedB());
         return new TafbmPlan(a, b, shell.plan(), matched, oneSided,
@@ -178,24 +180,51 @@ public final class TafbmMorpher implements MorphStrategy {
     }
 
     /**
+     * {@link ValidityRepair#matchShell} over the gates' rings. Its first candidate (r, δ, the first frame, no forced
+     * split points) is the plain plan spikedShell made, when it made one for the same rings: that plan is not made
+     * again.
+     *
+     * @param plain the plain plan of shellA and shellB with r and δ in frames[0], or null
+     */
+    private ValidityRepair.ShellMatch matchShell(Gates gates, Coordinate[] shellA, Coordinate[] shellB, RingPlan plain,
+            double radius, Coordinate anchor, Coordinate centre, Coordinate[] frames, GeometryFactory f) {
+        Coordinate[] ringA = gates.ringA();
+        Coordinate[] ringB = gates.ringB();
+        int[] forcedSplits = gates.forced();
+        boolean same = plain != null && ringA == shellA && ringB == shellB;
+        double delta = options.angleTolerance();
+        return ValidityRepair.matchShell((r, d, shift, forced) -> same && !forced && r == radius && d == delta
+                && shift == frames[0] ? plain : ringPlan(ringA, ringB, forced ? forcedSplits : null, r, d, anchor,
+                        centre, shift), radius, delta, frames, forcedSplits != null, f);
+    }
+
+    /**
      * The shell's plan with its slots' spikes, matched with r and δ as given; null when a probe is not simple or it
      * is not steadier than the plain plan ({@link SlotSpike#steadier}).
+     *
+     * @param plain set to the plain plan (r, δ, shift, no forced split points) where it is made
      */
     private ValidityRepair.ShellMatch spikedShell(Coordinate[] shellA, Coordinate[] shellB, SlotSpike.Spiked spikes,
-            double radius, Coordinate anchor, Coordinate centre, Coordinate shift, GeometryFactory f) {
+            double radius, Coordinate anchor, Coordinate centre, Coordinate shift, GeometryFactory f,
+            RingPlan[] plain) {
         RingPlan plan = ringPlan(shellA, spikes.ring(), spikes.forced(), radius, options.angleTolerance(), anchor,
                 centre, shift);
         if (!ValidityRepair.probesValid(plan, f)) {
             return null; // no plain plan needed to say so
         }
-        RingPlan plain = ringPlan(shellA, shellB, null, radius, options.angleTolerance(), anchor, centre, shift);
-        return SlotSpike.steadier(plan, plain, SlotSpike.enough(f, shellA, shellB, false))
+        plain[0] = ringPlan(shellA, shellB, null, radius, options.angleTolerance(), anchor, centre, shift);
+        return SlotSpike.steadier(plan, plain[0], SlotSpike.enough(f, shellA, shellB, false))
                 ? new ValidityRepair.ShellMatch(plan, radius, options.angleTolerance(), shift) : null;
     }
 
     /** A ring's open, counter-clockwise vertices without repeats or collinear vertices; three at least. */
     private static Coordinate[] cleaned(LinearRing r, String role, String what) {
-        Coordinate[] c = Rings.cleanCcw(r);
+        return cleaned(null, r, role, what);
+    }
+
+    /** As {@link #cleaned(LinearRing, String, String)}, with the ring's cleaned vertices when they are at hand. */
+    private static Coordinate[] cleaned(Coordinate[] clean, LinearRing r, String role, String what) {
+        Coordinate[] c = clean != null ? clean : Rings.cleanCcw(r);
         if (c.length < 3) {
             throw new MorphInputException("degenerate-" + role, "The " + role + " " + what
                     + " has fewer than 3 distinct non-collinear vertices");
