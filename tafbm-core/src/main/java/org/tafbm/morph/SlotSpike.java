@@ -4,15 +4,17 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Comparator;
 import java.util.List;
+import org.locationtech.jts.algorithm.Distance;
+import org.locationtech.jts.algorithm.PointLocator;
+import org.locationtech.jts.algorithm.RayCrossingCounter;
 import org.locationtech.jts.algorithm.RobustLineIntersector;
 import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.Envelope;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.GeometryFactory;
-import org.locationtech.jts.geom.LineString;
-import org.locationtech.jts.geom.LinearRing;
+import org.locationtech.jts.geom.LineSegment;
+import org.locationtech.jts.geom.Location;
 import org.locationtech.jts.geom.Polygon;
-import org.locationtech.jts.operation.distance.DistanceOp;
-import org.locationtech.jts.operation.distance.IndexedFacetDistance;
 import org.locationtech.jts.operation.overlayng.OverlayNG;
 import org.locationtech.jts.operation.overlayng.OverlayNGRobust;
 import org.tafbm.construction.RingPlan;
@@ -122,22 +124,20 @@ final class SlotSpike {
      * a ring's line step bounds its region step from above. For holes the region is outside the rings.
      */
     static double enough(GeometryFactory f, Coordinate[] a, Coordinate[] b, boolean holes) {
-        Polygon pa = f.createPolygon(closed(a));
-        Polygon pb = f.createPolygon(closed(b));
-        return NEEDED * 0.01 * Math.max(outside(f, a, pb, holes), outside(f, b, pa, holes));
+        Coordinate[] ca = closed(a);
+        Coordinate[] cb = closed(b);
+        return NEEDED * 0.01 * Math.max(outside(a, cb, holes), outside(b, ca, holes));
     }
 
     /** The share of issue 12's goal (3 × 0.01 × Hausdorff(a, b) per step) the plain plan may use without a spike. */
     static final double NEEDED = 2.5;
 
     /**
-     * The largest distance from a point of ring r outside p (inside, for holes) to p's ring (vertices and 128
-     * samples of r).
+     * The largest distance from a point of ring r outside the closed ring p (inside, for holes) to p (vertices and
+     * 128 samples of r). RayCrossingCounter on p's ring is what a point-in-area locator of its polygon counts, and
+     * the least Distance.pointToSegment to its sides what IndexedFacetDistance finds.
      */
-    private static double outside(GeometryFactory f, Coordinate[] r, Polygon p, boolean holes) {
-        org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator in =
-                new org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator(p);
-        IndexedFacetDistance to = new IndexedFacetDistance(p.getExteriorRing());
+    private static double outside(Coordinate[] r, Coordinate[] p, boolean holes) {
         double perimeter = 0;
         for (int i = 0; i < r.length; i++) {
             perimeter += r[i].distance(r[(i + 1) % r.length]);
@@ -150,8 +150,8 @@ final class SlotSpike {
             int steps = Math.max(1, (int) Math.ceil(s.distance(e) / spacing));
             for (int k = 0; k < steps; k++) {
                 Coordinate q = new Coordinate(s.x + k * (e.x - s.x) / steps, s.y + k * (e.y - s.y) / steps);
-                if ((in.locate(q) == org.locationtech.jts.geom.Location.EXTERIOR) != holes) {
-                    most = Math.max(most, to.distance(f.createPoint(q)));
+                if ((RayCrossingCounter.locatePointInRing(q, p) == Location.EXTERIOR) != holes) {
+                    most = Math.max(most, distanceToSides(p, q));
                 }
             }
         }
@@ -299,69 +299,687 @@ final class SlotSpike {
     /**
      * The spikes of a's slots in b's ring, or null when a has none.
      *
+     * <p>The slots are found in the parts of the difference (an overlay, the search's largest cost), but every
+     * candidate a part can give is made from a's and b's rings alone ({@link Search}): the overlay is made only when
+     * one of them could pass the part's tests, and those tests reject first what is cheapest to reject.
+     *
      * @param a a's ring, open, counter-clockwise, cleaned
      * @param b b's ring, the same
      */
     static Spiked of(GeometryFactory f, Coordinate[] a, Coordinate[] b, boolean holes) {
-        if (a.length > MAX_VERTICES || b.length > MAX_VERTICES) {
+        Search s = search(f, a, b, holes);
+        if (s == null) {
             return null;
-        }
-        Polygon pa = f.createPolygon(closed(a));
-        Polygon pb = f.createPolygon(closed(b));
-        LinearRing ringB = pb.getExteriorRing();
-        double tol = 1e-6 * Math.sqrt(pb.getArea());
-        IndexedFacetDistance toB = new IndexedFacetDistance(ringB);
-        boolean[] offB = new boolean[a.length];
-        for (int i = 0; i < a.length; i++) {
-            offB[i] = toB.distance(f.createPoint(a[i])) > tol;
-        }
-        if (!anyPocket(pb, a, offB, holes)) {
-            return null; // no two neighbouring vertices of a inside the slot's side of b: no slot (and no overlay)
         }
         List<Slot> slots = new ArrayList<>();
         // the slot is material in b and not in a: a notch of a's shell, an arm of a's hole
-        Geometry d = holes ? OverlayNGRobust.overlay(pa, pb, OverlayNG.DIFFERENCE)
-                : OverlayNGRobust.overlay(pb, pa, OverlayNG.DIFFERENCE);
-        {
-            for (int k = 0; k < d.getNumGeometries(); k++) {
-                Geometry c = d.getGeometryN(k);
-                double diagonal = c.getEnvelopeInternal().getDiameter();
-                // a slot's length is at most the diagonal and its area below length² / ASPECT: a cheap first test
-                if (c instanceof Polygon part && part.getArea() > 0 && diagonal * diagonal > ASPECT * part.getArea()) {
-                    Slot s = slot(f, part, a, b, ringB, offB, tol);
-                    if (s == null) {
-                        s = byEndWall(f, part, a, b, offB, tol, holes ? WALLS : STRAIGHT);
-                    }
-                    if (s != null) {
-                        slots.add(s);
-                    }
+        Polygon pa = f.createPolygon(s.ca);
+        Geometry d = holes ? OverlayNGRobust.overlay(pa, s.pb, OverlayNG.DIFFERENCE)
+                : OverlayNGRobust.overlay(s.pb, pa, OverlayNG.DIFFERENCE);
+        for (int k = 0; k < d.getNumGeometries(); k++) {
+            Geometry c = d.getGeometryN(k);
+            double diagonal = c.getEnvelopeInternal().getDiameter();
+            // a slot's length is at most the diagonal and its area below length² / ASPECT: a cheap first test
+            if (c instanceof Polygon polygon && polygon.getArea() > 0
+                    && diagonal * diagonal > ASPECT * polygon.getArea()) {
+                Part part = new Part(polygon, s.tol);
+                Slot found = s.slot(part);
+                if (found == null) {
+                    found = s.byEndWall(part);
+                }
+                if (found != null) {
+                    slots.add(found);
                 }
             }
         }
         return slots.isEmpty() ? null : spiked(a, b, slots);
     }
 
-    /**
-     * Whether two neighbouring vertices of a lie off b's ring where a slot's end wall would be: inside b (a's
-     * shell), outside b (a's hole).
-     */
-    private static boolean anyPocket(Polygon pb, Coordinate[] a, boolean[] offB, boolean holes) {
-        if (!holes && !anyReflexOffB(a, offB)) {
-            return false; // before the point locator is built: most shells end here
+    /** The search, or null when it needs no overlay to say that a has no slot (also for the PlanSplit diagnostic). */
+    static Search search(GeometryFactory f, Coordinate[] a, Coordinate[] b, boolean holes) {
+        if (a.length > MAX_VERTICES || b.length > MAX_VERTICES) {
+            return null;
         }
-        org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator in =
-                new org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator(pb);
-        boolean previous = false;
-        boolean first = false;
-        for (int i = 0; i < a.length; i++) {
-            boolean pocket = offB[i] && (in.locate(a[i]) == org.locationtech.jts.geom.Location.INTERIOR) != holes;
-            if (pocket && previous) {
+        Search s = new Search(f, a, b, holes);
+        boolean[] pocket = s.pockets();
+        if (pocket == null) {
+            return null; // no two neighbouring vertices of a inside the slot's side of b: no slot (and no overlay)
+        }
+        if (!s.mayFind(pocket)) {
+            return null; // no candidate of any part could run inside it: no slot (and no overlay)
+        }
+        return s;
+    }
+
+    /**
+     * How far (in units of the tolerance) a point must lie from the difference b − a (a − b for holes) to be out of
+     * every part's covering (its buffer by the tolerance): the buffer's offset curves lie at the tolerance from
+     * the part (its input simplified by 1/100 of it, its arcs' chords inside), so 4 leaves room for the rounding of
+     * the overlay's and the buffer's nodes, and for a first precision fallback of either (OverlayNGRobust snaps by
+     * 1e-12 of the coordinates' magnitude, BufferOp rounds to 12 digits, both below the tolerance on the bundled
+     * data). A spike with such a point is not covered: it is rejected without the buffer.
+     */
+    private static final double DEEP = 4;
+
+    /** How many parts each leg of a spike is cut into for the points tested against {@link #DEEP}. */
+    private static final int SAMPLES = 8;
+
+    /** The sample points' numbers, the middle first (where a spike across a wall is most likely far off). */
+    private static final int[] SAMPLED = {4, 2, 6, 1, 3, 5, 7};
+
+    /** The end wall k's candidate slots, made from the rings alone (each still to be tested in its part). */
+    private record EndWall(Slot straight, Slot square, Slot bent, List<Slot> turned) {
+    }
+
+    /** A candidate slot of a ragged end wall from k over m sides of a (still to be tested in its part). */
+    private record Ragged(int k, int m, Slot slot) {
+    }
+
+    /**
+     * One part of the difference and the tests it answers: whether a point lies within a distance of it (as
+     * JTS's {@code Geometry.distance} measures it: DistanceOp gives 0 for a point not outside the polygon, else the
+     * least {@code Distance.pointToSegment} to a side of its rings), and whether its covering (its buffer by the
+     * tolerance, made once when first needed and shared by all of the part's tests) covers a spike.
+     */
+    private static final class Part {
+        final Polygon polygon;
+        final double area;
+        final Envelope near;
+        private final Coordinate[][] rings;
+        private final double tol;
+        private final PointLocator locator = new PointLocator();
+        private Geometry covering;
+
+        Part(Polygon polygon, double tol) {
+            this.polygon = polygon;
+            this.tol = tol;
+            area = polygon.getArea();
+            near = new Envelope(polygon.getEnvelopeInternal());
+            near.expandBy(tol);
+            rings = new Coordinate[1 + polygon.getNumInteriorRing()][];
+            rings[0] = polygon.getExteriorRing().getCoordinates();
+            for (int i = 0; i < polygon.getNumInteriorRing(); i++) {
+                rings[i + 1] = polygon.getInteriorRingN(i).getCoordinates();
+            }
+        }
+
+        /** Whether {@code part.distance(q)} is below d (or equal to it, when inclusive). */
+        boolean within(Coordinate q, double d, boolean inclusive) {
+            for (Coordinate[] r : rings) {
+                if (nearRing(r, q, d, inclusive)) {
+                    return true;
+                }
+            }
+            return locator.locate(q, polygon) != Location.EXTERIOR;
+        }
+
+        /**
+         * Whether the part's covering covers the line: false at once where a point of it lies {@link #DEEP} × the
+         * tolerance from the part (then the covering cannot cover it), else the covering is asked.
+         */
+        boolean covers(GeometryFactory f, Coordinate... line) {
+            for (int i = 0; i + 1 < line.length; i++) {
+                for (int j : SAMPLED) {
+                    if (!within(at(line[i], line[i + 1], j / (double) SAMPLES), DEEP * tol, false)) {
+                        return false;
+                    }
+                }
+            }
+            boolean inside = true;
+            for (int i = 0; i + 1 < line.length && inside; i++) {
+                inside = inside(line[i], line[i + 1]);
+            }
+            if (inside) {
                 return true;
             }
-            first = i == 0 ? pocket : first;
-            previous = pocket;
+            covering = covering != null ? covering : polygon.buffer(tol);
+            return covering.covers(f.createLineString(line));
         }
-        return previous && first;
+
+        /**
+         * Whether the segment lies within tol / 4 of the part, shown so: its ends lie within tol / 16 of it and the
+         * segment less tol / 8 at each end crosses none of its rings and has its middle inside. Such a segment is
+         * covered by the part's buffer by tol, whose boundary keeps 0.99 × tol from the part (offset curves at tol,
+         * arcs' chords of 11.25° at cos 5.6° × tol; the input's simplification only fills its dents): the covering
+         * need not be made. The crossings are found by RobustLineIntersector (robust orientation), so the
+         * shortened segment is in the part's interior where this says so.
+         */
+        private boolean inside(Coordinate s, Coordinate e) {
+            double length = s.distance(e);
+            if (!(length > tol / 2) || !within(s, tol / 16, false) || !within(e, tol / 16, false)) {
+                return false;
+            }
+            Coordinate s1 = at(s, e, tol / 8 / length);
+            Coordinate e1 = at(e, s, tol / 8 / length);
+            RobustLineIntersector li = new RobustLineIntersector();
+            for (Coordinate[] r : rings) {
+                for (int j = 0; j + 1 < r.length; j++) {
+                    li.computeIntersection(s1, e1, r[j], r[j + 1]);
+                    if (li.hasIntersection()) {
+                        return false;
+                    }
+                }
+            }
+            return locator.locate(mid(s1, e1), polygon) == Location.INTERIOR;
+        }
+    }
+
+    /**
+     * One search of a's slots in b: the rings, what does not depend on the part of the difference (a's vertices
+     * off b's ring, the candidates of the end walls and ragged ends), and the tests per part. Whether a candidate
+     * can pass its part's tests is decided from the rings first ({@link #mayFind}): the parts are made only then.
+     */
+    static final class Search {
+        final GeometryFactory f;
+        final Coordinate[] a;
+        final Coordinate[] b;
+        final Coordinate[] ca;
+        final Coordinate[] cb;
+        final Polygon pb;
+        final double tol;
+        private final boolean holes;
+        private final double walls;
+        private final boolean[] offB;
+        private final int n;
+        private EndWall[] endWalls;
+        private List<Ragged> ragged = List.of();
+        private boolean[] offA;
+        private byte[] sideNearB; // per side of a: 0 not known, 1 within DEEP × tol of b's ring, 2 not
+
+        Search(GeometryFactory f, Coordinate[] a, Coordinate[] b, boolean holes) {
+            this.f = f;
+            this.a = a;
+            this.b = b;
+            this.holes = holes;
+            walls = holes ? WALLS : STRAIGHT;
+            n = a.length;
+            ca = closed(a);
+            cb = closed(b);
+            pb = f.createPolygon(cb);
+            tol = 1e-6 * Math.sqrt(pb.getArea());
+            offB = new boolean[n];
+            for (int i = 0; i < n; i++) {
+                // the distance to b's ring above tol: as IndexedFacetDistance finds it, the least pointToSegment
+                offB[i] = !nearRing(cb, a[i], tol, true);
+            }
+        }
+
+        /**
+         * Per vertex of a, whether it lies off b's ring where a slot's end wall would be (inside b for a's shell,
+         * outside b for a's hole); null when no two neighbours do. RayCrossingCounter on b's ring is what
+         * IndexedPointInAreaLocator counts (over the sides its index gives, those across the point's y).
+         */
+        boolean[] pockets() {
+            if (!holes && !anyReflexOffB(a, offB)) {
+                return null; // before any point is located: most shells end here
+            }
+            boolean[] pocket = new boolean[n];
+            for (int i = 0; i < n; i++) {
+                pocket[i] = offB[i] && (RayCrossingCounter.locatePointInRing(a[i], cb) == Location.INTERIOR) != holes;
+            }
+            for (int i = 0; i < n; i++) {
+                if (pocket[i] && pocket[(i + 1) % n]) {
+                    return pocket;
+                }
+            }
+            return null;
+        }
+
+        /**
+         * Whether a candidate of some part of the difference could pass that part's tests; the end walls' and ragged
+         * ends' candidates are kept for them. Every slot {@link #slot} or {@link #byEndWall} returns is such a
+         * candidate whose spike the part's covering covers, and a spike with a point {@link #DEEP} × tol inside the
+         * ring the difference takes away (a's for a shell, b's for a hole) or outside the one it is taken from is
+         * not covered by any part's covering: false only where neither search of any part can find a slot.
+         */
+        boolean mayFind(boolean[] pocket) {
+            endWalls = new EndWall[n];
+            boolean may = false;
+            for (int k = 0; k < n; k++) {
+                EndWall e = endWall(k);
+                endWalls[k] = e;
+                may = may || e != null && (mayRun(e.straight()) || mayRun(e.square()) || mayRun(e.bent())
+                        || e.turned().stream().anyMatch(this::mayRun));
+            }
+            if (walls < WALLS) {
+                ragged = raggedCandidates();
+                may = may || ragged.stream().anyMatch(r -> mayRun(r.slot()));
+            }
+            return may || anyRunSlot(pocket);
+        }
+
+        private boolean mayRun(Slot s) {
+            return s != null && (s.bend() == null ? !blocked(s.p(), s.t()) : !blocked(s.p(), s.bend().c(), s.t()));
+        }
+
+        /** Whether a point of the line (at 1/{@value #SAMPLES} steps of each leg) lies {@link #deep}. */
+        private boolean blocked(Coordinate... line) {
+            for (int i = 0; i + 1 < line.length; i++) {
+                for (int j : SAMPLED) {
+                    if (deep(at(line[i], line[i + 1], j / (double) SAMPLES))) {
+                        return true;
+                    }
+                }
+            }
+            return false;
+        }
+
+        /**
+         * Whether q lies farther than {@link #DEEP} × tol inside the ring the difference takes away or outside the
+         * one it is taken from: then no part of the difference (which lies in the one and not inside the other, up
+         * to the rounding of the overlay's nodes) comes within tol of it, nor does its covering cover it.
+         */
+        private boolean deep(Coordinate q) {
+            Coordinate[] from = holes ? ca : cb;
+            Coordinate[] away = holes ? cb : ca;
+            double m = DEEP * tol;
+            return RayCrossingCounter.locatePointInRing(q, away) == Location.INTERIOR && !nearRing(away, q, m, true)
+                    || RayCrossingCounter.locatePointInRing(q, from) == Location.EXTERIOR && !nearRing(from, q, m,
+                            true);
+        }
+
+        /** Per corner of b, whether it lies off a's ring (as {@link #mouthCorner} asks). */
+        private boolean[] offA() {
+            if (offA == null) {
+                offA = new boolean[b.length];
+                for (int k = 0; k < b.length; k++) {
+                    offA[k] = distanceToRing(a, b[k]) > tol;
+                }
+            }
+            return offA;
+        }
+
+        /**
+         * Whether some run of a's vertices that lie in b's material could be what {@link #slot} accepts in a part.
+         * A part's inner vertices are such vertices (off b's ring, and a vertex outside b lies farther than tol from
+         * b − a), so its one run of them is a run of these, 2 to n − 2 long; its mouth x1, x2 and its spike's end
+         * T from P (the deepest middle of its sides) depend on the run and P alone, P is either the mouth's middle
+         * on b's side (not at its ends) or the one corner of b off a's ring on the part (which is no corner
+         * {@link #deep} in a), the spike must be longer than {@value #MOUTH} × the mouth, and it must run inside
+         * the part. Tested for every such run and every P it may have.
+         */
+        private boolean anyRunSlot(boolean[] pocket) {
+            boolean[] off = offA();
+            int[] corners = java.util.stream.IntStream.range(0, b.length).filter(k -> off[k] && !deep(b[k]))
+                    .toArray();
+            Coordinate[] mouthEnds = new Coordinate[n];
+            for (int first = 0; first < n; first++) {
+                if (!pocket[first] || joined(pocket, (first - 1 + n) % n, first)) {
+                    continue;
+                }
+                Coordinate x1 = crossing(a[(first - 1 + n) % n], a[first]);
+                double[] deepest = new double[corners.length];
+                int[] end = new int[corners.length];
+                Arrays.fill(deepest, -1);
+                for (int count = 2; count <= n - 2; count++) {
+                    int last = (first + count - 1) % n;
+                    if (!pocket[last]) {
+                        break;
+                    }
+                    int i = (last - 1 + n) % n; // the run's last side, from i to last
+                    Coordinate c = mid(a[i], a[last]);
+                    for (int j = 0; j < corners.length; j++) {
+                        if (c.distance(b[corners[j]]) > deepest[j]) {
+                            deepest[j] = c.distance(b[corners[j]]);
+                            end[j] = i;
+                        }
+                    }
+                    if (joined(pocket, (last + 1) % n, last)) {
+                        continue; // a part with last in its run has the vertex after it there too
+                    }
+                    if (mouthEnds[last] == null) {
+                        mouthEnds[last] = crossing(a[(last + 1) % n], a[last]);
+                    }
+                    double mouth = MOUTH * x1.distance(mouthEnds[last]);
+                    if (fromMouthMiddle(first, count, x1, mouthEnds[last], mouth)) {
+                        return true;
+                    }
+                    for (int j = 0; j < corners.length; j++) {
+                        if (deepest[j] > mouth && !blocked(b[corners[j]], mid(a[end[j]], a[(end[j] + 1) % n]))) {
+                            return true;
+                        }
+                    }
+                }
+            }
+            return false;
+        }
+
+        /**
+         * Whether a part that comes within tol of a's vertex i has its neighbour j in its run, too: both lie in b's
+         * material, their side keeps {@link #DEEP} × tol from b's ring (so the strip beside it outside a lies in one
+         * part, which reaches both) and no side of a but i's own comes that near i (so the points within tol of i
+         * outside a are one wedge, of that strip's part). Then no run of a part's vertices ends at i before j.
+         */
+        private boolean joined(boolean[] pocket, int j, int i) {
+            if (!pocket[j]) {
+                return false;
+            }
+            int s = j == (i + 1) % n ? i : j; // the side from s to s + 1 joins them
+            if (sideNearB == null) {
+                sideNearB = new byte[n];
+            }
+            if (sideNearB[s] == 0) {
+                boolean near = false;
+                for (int k = 0; k + 1 < cb.length && !near; k++) {
+                    near = Distance.segmentToSegment(a[s], a[(s + 1) % n], cb[k], cb[k + 1]) <= DEEP * tol;
+                }
+                sideNearB[s] = (byte) (near ? 1 : 2);
+            }
+            if (sideNearB[s] == 1) {
+                return false;
+            }
+            for (int k = 0; k < n; k++) {
+                if (k != i && (k + 1) % n != i && Distance.pointToSegment(a[i], a[k], a[(k + 1) % n]) <= DEEP * tol) {
+                    return false;
+                }
+            }
+            return true;
+        }
+
+        /** Whether the run's spike from the middle of its mouth could be a slot's ({@link #slot}'s tests). */
+        private boolean fromMouthMiddle(int first, int count, Coordinate x1, Coordinate x2, double mouth) {
+            Coordinate middle = new Coordinate((x1.x + x2.x) / 2, (x1.y + x2.y) / 2);
+            int side = sideOf(b, middle);
+            Coordinate p = project(b[side], b[(side + 1) % b.length], middle);
+            if (p.distance(b[side]) <= tol || p.distance(b[(side + 1) % b.length]) <= tol) {
+                return false;
+            }
+            int end = deepestSide(first, count, p);
+            Coordinate t = mid(a[end], a[(end + 1) % n]);
+            return p.distance(t) > mouth && !blocked(p, t);
+        }
+
+        /** The side of the run (count vertices from first) whose middle lies farthest from p, the first so far. */
+        private int deepestSide(int first, int count, Coordinate p) {
+            int end = -1;
+            double deepest = -1;
+            for (int s = 0; s + 1 < count; s++) {
+                int i = (first + s) % n;
+                Coordinate c = new Coordinate((a[i].x + a[(i + 1) % n].x) / 2, (a[i].y + a[(i + 1) % n].y) / 2);
+                if (c.distance(p) > deepest) {
+                    deepest = c.distance(p);
+                    end = i;
+                }
+            }
+            return end;
+        }
+
+        /** The slot this part of the difference is, or null. */
+        Slot slot(Part part) {
+            boolean[] inner = new boolean[n];
+            int count = 0;
+            for (int i = 0; i < n; i++) {
+                inner[i] = offB[i] && part.near.contains(a[i]) && part.within(a[i], tol, false);
+                count += inner[i] ? 1 : 0;
+            }
+            int first = runStart(inner);
+            if (count < 2 || count > n - 2 || first < 0) {
+                return null;
+            }
+            int last = (first + count - 1) % n;
+            int m1 = (first - 1 + n) % n;
+            int m2 = (last + 1) % n;
+            Coordinate x1 = crossing(a[m1], a[first]);
+            Coordinate x2 = crossing(a[m2], a[last]);
+            Coordinate middle = new Coordinate((x1.x + x2.x) / 2, (x1.y + x2.y) / 2);
+            int side = sideOf(b, middle);
+            Coordinate p = project(b[side], b[(side + 1) % b.length], middle);
+            int corner = mouthCorner(part);
+            if (corner >= 0) {
+                // b's mouth bends at one corner (a V): the spike starts there, so b's sides beside it keep a's walls
+                side = corner;
+                p = b[corner];
+            } else if (p.distance(b[side]) <= tol || p.distance(b[(side + 1) % b.length]) <= tol) {
+                return null; // at a corner of b: no side to run straight through once the spike is cut
+            }
+            // the end wall: the side between inner vertices whose middle lies deepest from the mouth
+            int end = deepestSide(first, count, p);
+            Coordinate t = new Coordinate((a[end].x + a[(end + 1) % n].x) / 2, (a[end].y + a[(end + 1) % n].y) / 2);
+            double length = p.distance(t);
+            double width = part.area / length;
+            if (!(length > ASPECT * width) || !(length > MOUTH * x1.distance(x2)) || !part.covers(f, p, t)) {
+                return null;
+            }
+            return corner >= 0 ? new Slot(side, p, t, first, end, m2, true, null) : new Slot(side, p, t, m1, end, m2);
+        }
+
+        /** The one corner of b on the part's boundary off a's ring (where b's mouth bends), or −1. */
+        private int mouthCorner(Part part) {
+            boolean[] off = offA();
+            int found = -1;
+            for (int k = 0; k < b.length; k++) {
+                if (off[k] && part.within(b[k], tol, false)) {
+                    if (found >= 0) {
+                        return -1;
+                    }
+                    found = k;
+                }
+            }
+            return found;
+        }
+
+        /** Where a's side from the mouth corner m (on or beyond b's ring) to the inner vertex i meets b's ring. */
+        private Coordinate crossing(Coordinate m, Coordinate i) {
+            // the points where side m-i meets b's ring, as the overlay's noder finds them (the same robust segment
+            // intersector), without building an overlay per side of a
+            RobustLineIntersector li = new RobustLineIntersector();
+            Coordinate best = null;
+            for (int j = 0; j + 1 < cb.length; j++) {
+                li.computeIntersection(m, i, cb[j], cb[j + 1]);
+                for (int k = 0; k < li.getIntersectionNum(); k++) {
+                    Coordinate c = li.getIntersection(k);
+                    if (best == null || c.distance(i) < best.distance(i)) {
+                        best = c.copy();
+                    }
+                }
+            }
+            return best != null ? best : nearestOnB(m);
+        }
+
+        /**
+         * The point of b's ring nearest m, as {@code DistanceOp.nearestPoints(ringB, m)} finds it: the closest point
+         * of the first side at the least Distance.pointToSegment.
+         */
+        private Coordinate nearestOnB(Coordinate m) {
+            double least = Double.MAX_VALUE;
+            int side = -1;
+            for (int j = 0; j + 1 < cb.length; j++) {
+                double d = Distance.pointToSegment(m, cb[j], cb[j + 1]);
+                if (d < least) {
+                    least = d;
+                    side = j;
+                    if (d == 0) {
+                        break;
+                    }
+                }
+            }
+            return new LineSegment(cb[side], cb[side + 1]).closestPoint(m);
+        }
+
+        /**
+         * End wall k's candidates, or null when it has none: a side k of a off b's ring between two walls that run
+         * back from it in opposite directions (within the search's walls) along u; its slot along u, square to b's
+         * side (a shell's), bent once (a shell's), or along u turned by up to {@link #WALLS} (a hole's), each not
+         * yet tested in its part.
+         */
+        private EndWall endWall(int k) {
+            int k1 = (k + 1) % n;
+            if (!offB[k] || !offB[k1]) {
+                return null;
+            }
+            double jog = a[k].distance(a[k1]) / 4;
+            double[] in = wallBeside(a, k, -1, jog);
+            double[] out = wallBeside(a, k1, 1, jog);
+            if (in[0] * -out[0] + in[1] * -out[1] < Math.cos(Math.toRadians(walls))) {
+                return null; // the walls beside the end wall are not opposite
+            }
+            double[] u = unit(new Coordinate(0, 0), new Coordinate(out[0] - in[0], out[1] - in[1]));
+            Slot straight = along(a, b, k, u, tol, walls);
+            if (walls < WALLS) {
+                Slot square = squareToB(a, b, k, u, tol, walls);
+                square = square != null && clearOf(ca, square.p(), square.t()) ? square : null;
+                Slot bent = bent(a, b, ca, k, u, tol, walls);
+                return straight == null && square == null && bent == null ? null
+                        : new EndWall(straight, square, bent, List.of());
+            }
+            List<Slot> turned = new ArrayList<>();
+            for (int deg = (int) -WALLS; deg <= WALLS; deg++) {
+                double r = Math.toRadians(deg);
+                double[] v = {u[0] * Math.cos(r) - u[1] * Math.sin(r), u[0] * Math.sin(r) + u[1] * Math.cos(r)};
+                Slot c = along(a, b, k, v, tol, walls);
+                if (c != null) {
+                    turned.add(c);
+                }
+            }
+            return straight == null && turned.isEmpty() ? null : new EndWall(straight, null, null, turned);
+        }
+
+        /**
+         * The longest slot inside this part found from its end wall, or null: a side k of a between two walls that
+         * run back from it in opposite directions (within {@link #WALLS}), whose centre line meets b's ring at P
+         * before the walls end; the walls are a's vertices from k back and from k + 1 on until they pass P's line
+         * across the slot (the part that b cuts off is the slot, though the rest of the part may run on along a's
+         * other sides).
+         */
+        Slot byEndWall(Part part) {
+            Slot best = null;
+            double bestLength = 0;
+            for (int k = 0; k < n; k++) {
+                int k1 = (k + 1) % n;
+                EndWall e = endWalls[k];
+                if (e == null || !part.near.contains(a[k]) || !part.near.contains(a[k1])
+                        || !part.within(mid(a[k], a[k1]), tol, true)) {
+                    continue;
+                }
+                Slot c = widest(e, part);
+                if (c == null && walls < WALLS && e.bent() != null
+                        && part.covers(f, e.bent().p(), e.bent().bend().c(), e.bent().t())) {
+                    c = e.bent();
+                }
+                if (c != null && c.length() > bestLength) {
+                    best = c;
+                    bestLength = c.length();
+                }
+            }
+            if (best == null && walls < WALLS) {
+                best = byRaggedEnd(part);
+            }
+            return best;
+        }
+
+        /**
+         * The end wall's slot along its walls inside the part; else (a shell's) the one square to b's side; else (a
+         * hole's) of those whose line turns from u by at most {@link #WALLS} (in steps of a degree) and runs inside
+         * it, the one whose line keeps farthest from a's ring (down the middle of a slot whose walls jog, through
+         * its narrowest place); or null.
+         */
+        private Slot widest(EndWall e, Part part) {
+            Slot straight = e.straight();
+            if (straight != null && part.covers(f, straight.p(), straight.t())) {
+                return straight; // along the walls' own direction: they keep it (and their right angles)
+            }
+            if (walls < WALLS) {
+                // else square to b's side where u meets it: a's walls, within STRAIGHT of it, turn as b's sides do
+                Slot square = e.square();
+                return square != null && part.covers(f, square.p(), square.t()) ? square : null;
+            }
+            Slot best = null;
+            double clearance = -1;
+            for (Slot c : e.turned()) {
+                if (!part.covers(f, c.p(), c.t())) {
+                    continue;
+                }
+                double least = Double.POSITIVE_INFINITY;
+                for (int i = 1; i < 10; i++) {
+                    double w = i / 10.0;
+                    Coordinate q = new Coordinate(c.t().x + w * (c.p().x - c.t().x),
+                            c.t().y + w * (c.p().y - c.t().y));
+                    least = Math.min(least, distanceToSides(ca, q));
+                }
+                if (least > clearance) {
+                    clearance = least;
+                    best = c;
+                }
+            }
+            return best;
+        }
+
+        /**
+         * The candidates of shells' notches whose end wall is ragged (a chain of 2 to {@value #RAGGED} sides of a
+         * off b, from k to k2, whose length is at most 2.5 × the distance across it: no long wall inside), in the
+         * order of k and m. The walls beside it (past jogs) run back to b's ring each within {@value #LOOSE}° of
+         * square to b's side there, one within {@value #STRAIGHT}° (a's notch with walls a few degrees off
+         * parallel, 417551092); the spike runs from the chain's middle T, square to b's side; T is matched to k. A
+         * wall that runs on far along b's side past the mouth ({@link #wallsEndAtMouth}) is not a slot's.
+         */
+        private List<Ragged> raggedCandidates() {
+            List<Ragged> found = new ArrayList<>();
+            double cosLoose = Math.cos(Math.toRadians(LOOSE));
+            for (int k = 0; k < n; k++) {
+                double chain = 0;
+                for (int m = 1; m <= RAGGED && m < n / 2; m++) {
+                    int k2 = (k + m) % n;
+                    int prev = (k2 - 1 + n) % n;
+                    if (!offB[prev] || !offB[k2]) {
+                        break; // (a part's search stops, too, at the first vertex outside the part's envelope)
+                    }
+                    chain += a[prev].distance(a[k2]);
+                    double span = a[k].distance(a[k2]);
+                    if (m < 2 || chain > 2.5 * span) {
+                        continue;
+                    }
+                    double[] in = wallBeside(a, k, -1, span / 4);
+                    double[] out = wallBeside(a, k2, 1, span / 4);
+                    if (in[0] * -out[0] + in[1] * -out[1] < Math.cos(Math.toRadians(2 * LOOSE))) {
+                        continue; // cheapest first
+                    }
+                    double[] u = unit(new Coordinate(0, 0), new Coordinate(out[0] - in[0], out[1] - in[1]));
+                    double[] hit = {Double.POSITIVE_INFINITY, -1};
+                    if (Math.abs((a[k2].x - a[k].x) * u[0] + (a[k2].y - a[k].y) * u[1]) > span / 2
+                            || ray(b, mid(a[k], a[k2]), u, hit) < 0) {
+                        // the chain runs across the slot (within 60° of square to its walls), not along a wall
+                        continue;
+                    }
+                    double[] d = unit(b[(int) hit[1]], b[((int) hit[1] + 1) % b.length]);
+                    double[] v = {d[1], -d[0]}; // out of b
+                    double l = -(v[0] * in[0] + v[1] * in[1]);
+                    double r = v[0] * out[0] + v[1] * out[1];
+                    if (Math.min(l, r) < cosLoose || Math.max(l, r) < Math.cos(Math.toRadians(STRAIGHT))) {
+                        continue;
+                    }
+                    Slot c = wallsEndAtMouth(a, wallsReach(a, along(a, b, k, k2, v, tol, LOOSE), v), v, span / 4);
+                    if (c != null && clearOf(ca, c.p(), c.t())) {
+                        found.add(new Ragged(k, m, c));
+                    }
+                }
+            }
+            return found;
+        }
+
+        /**
+         * The longest ragged end's slot of this part, or null: of the candidates whose chain from k on lies within
+         * the part's envelope (vertex by vertex, as far as the chain's end), the longest whose spike runs inside the
+         * part (the costly test last, longest first).
+         */
+        private Slot byRaggedEnd(Part part) {
+            List<Slot> found = new ArrayList<>();
+            for (Ragged r : ragged) {
+                boolean inside = true;
+                for (int j = 1; j <= r.m() && inside; j++) {
+                    inside = part.near.contains(a[(r.k() + j) % n]);
+                }
+                if (inside) {
+                    found.add(r.slot());
+                }
+            }
+            found.sort(Comparator.comparingDouble(Slot::length).reversed());
+            for (Slot c : found) {
+                if (part.covers(f, c.p(), c.t())) {
+                    return c;
+                }
+            }
+            return null;
+        }
     }
 
     /**
@@ -381,74 +999,29 @@ final class SlotSpike {
         return false;
     }
 
-    /** The slot this part of the symmetric difference is, or null. */
-    private static Slot slot(GeometryFactory f, Polygon part, Coordinate[] a, Coordinate[] b, LinearRing ringB,
-            boolean[] offB, double tol) {
-        int n = a.length;
-        boolean[] inner = new boolean[n];
-        int count = 0;
-        org.locationtech.jts.geom.Envelope near = new org.locationtech.jts.geom.Envelope(part.getEnvelopeInternal());
-        near.expandBy(tol);
-        for (int i = 0; i < n; i++) {
-            inner[i] = offB[i] && near.contains(a[i]) && part.distance(f.createPoint(a[i])) < tol;
-            count += inner[i] ? 1 : 0;
-        }
-        int first = runStart(inner);
-        if (count < 2 || count > n - 2 || first < 0) {
-            return null;
-        }
-        int last = (first + count - 1) % n;
-        int m1 = (first - 1 + n) % n;
-        int m2 = (last + 1) % n;
-        Coordinate x1 = crossing(f, a[m1], a[first], ringB);
-        Coordinate x2 = crossing(f, a[m2], a[last], ringB);
-        Coordinate mid = new Coordinate((x1.x + x2.x) / 2, (x1.y + x2.y) / 2);
-        int side = sideOf(b, mid);
-        Coordinate p = project(b[side], b[(side + 1) % b.length], mid);
-        int corner = mouthCorner(f, part, a, b, tol);
-        if (corner >= 0) {
-            // b's mouth bends at one corner (a V): the spike starts there, so b's sides beside it keep a's walls
-            side = corner;
-            p = b[corner];
-        } else if (p.distance(b[side]) <= tol || p.distance(b[(side + 1) % b.length]) <= tol) {
-            return null; // at a corner of b: no side to run straight through once the spike is cut
-        }
-        // the end wall: the side between inner vertices whose middle lies deepest from the mouth
-        int end = -1;
-        double deepest = -1;
-        for (int s = 0; s + 1 < count; s++) {
-            int i = (first + s) % n;
-            Coordinate c = new Coordinate((a[i].x + a[(i + 1) % n].x) / 2, (a[i].y + a[(i + 1) % n].y) / 2);
-            if (c.distance(p) > deepest) {
-                deepest = c.distance(p);
-                end = i;
+    /** Whether a side of the closed ring lies nearer q than d (or as near, when inclusive): Distance.pointToSegment. */
+    private static boolean nearRing(Coordinate[] ring, Coordinate q, double d, boolean inclusive) {
+        for (int j = 0; j + 1 < ring.length; j++) {
+            double s = Distance.pointToSegment(q, ring[j], ring[j + 1]);
+            if (s < d || inclusive && s == d) {
+                return true;
             }
         }
-        Coordinate t = new Coordinate((a[end].x + a[(end + 1) % n].x) / 2, (a[end].y + a[(end + 1) % n].y) / 2);
-        double length = p.distance(t);
-        double width = part.getArea() / length;
-        if (!(length > ASPECT * width) || !(length > MOUTH * x1.distance(x2))) {
-            return null;
-        }
-        LineString spike = f.createLineString(new Coordinate[] {p, t});
-        if (!part.buffer(tol).covers(spike)) {
-            return null;
-        }
-        return corner >= 0 ? new Slot(side, p, t, first, end, m2, true, null) : new Slot(side, p, t, m1, end, m2);
+        return false;
     }
 
-    /** The one corner of b on the part's boundary off a's ring (where b's mouth bends), or −1. */
-    private static int mouthCorner(GeometryFactory f, Polygon part, Coordinate[] a, Coordinate[] b, double tol) {
-        int found = -1;
-        for (int k = 0; k < b.length; k++) {
-            if (part.distance(f.createPoint(b[k])) < tol && distanceToRing(a, b[k]) > tol) {
-                if (found >= 0) {
-                    return -1;
-                }
-                found = k;
-            }
+    /** The least Distance.pointToSegment from q to a side of the closed ring (what IndexedFacetDistance gives). */
+    private static double distanceToSides(Coordinate[] ring, Coordinate q) {
+        double least = Double.POSITIVE_INFINITY;
+        for (int j = 0; j + 1 < ring.length; j++) {
+            least = Math.min(least, Distance.pointToSegment(q, ring[j], ring[j + 1]));
         }
-        return found;
+        return least;
+    }
+
+    /** The point at w of the way from s to e. */
+    private static Coordinate at(Coordinate s, Coordinate e, double w) {
+        return new Coordinate(s.x + w * (e.x - s.x), s.y + w * (e.y - s.y));
     }
 
     private static double distanceToRing(Coordinate[] ring, Coordinate c) {
@@ -460,70 +1033,21 @@ final class SlotSpike {
     }
 
     /**
-     * The longest slot inside this part found from its end wall, or null: a side k of a between two walls that run
-     * back from it in opposite directions (within {@link #WALLS}), whose centre line meets b's ring at P before the
-     * walls end; the walls are a's vertices from k back and from k + 1 on until they pass P's line across the slot
-     * (the part that b cuts off is the slot, though the rest of the part may run on along a's other sides).
+     * A cheap first test that the spike from p to t runs in b − a: t does not lie inside a (closed ring ca) and no
+     * side of a crosses it properly (the part's covering then usually holds; it is still tested).
      */
-    private static Slot byEndWall(GeometryFactory f, Polygon part, Coordinate[] a, Coordinate[] b, boolean[] offB,
-            double tol, double walls) {
-        int n = a.length;
-        Slot best = null;
-        double bestLength = 0;
-        org.locationtech.jts.geom.Envelope near = new org.locationtech.jts.geom.Envelope(part.getEnvelopeInternal());
-        near.expandBy(tol);
-        Geometry covering = null;
-        IndexedFacetDistance toA = null;
-        for (int k = 0; k < n; k++) {
-            int k1 = (k + 1) % n;
-            if (!offB[k] || !offB[k1] || !near.contains(a[k]) || !near.contains(a[k1])) {
-                continue;
-            }
-            double jog = a[k].distance(a[k1]) / 4;
-            double[] in = wallBeside(a, k, -1, jog);
-            double[] out = wallBeside(a, k1, 1, jog);
-            if (in[0] * -out[0] + in[1] * -out[1] < Math.cos(Math.toRadians(walls))) {
-                continue; // the walls beside the end wall are not opposite (tested before the distance: cheaper)
-            }
-            if (part.distance(f.createPoint(mid(a[k], a[k1]))) > tol) {
-                continue;
-            }
-            double[] u = unit(new Coordinate(0, 0), new Coordinate(out[0] - in[0], out[1] - in[1]));
-            covering = covering != null ? covering : part.buffer(tol);
-            toA = toA != null ? toA : new IndexedFacetDistance(f.createLinearRing(closed(a)));
-            Slot c = widest(f, a, b, k, u, tol, covering, toA, walls);
-            if (c == null && walls < WALLS) {
-                c = bent(f, a, b, k, u, tol, covering, walls);
-            }
-            if (c != null && c.length() > bestLength) {
-                best = c;
-                bestLength = c.length();
-            }
-        }
-        if (best == null && walls < WALLS) {
-            best = byRaggedEnd(f, part, a, b, offB, tol, near);
-        }
-        return best;
-    }
-
-    /**
-     * A cheap first test that the spike from p to t runs in b − a: t does not lie inside a and no side of a crosses
-     * it properly (the part's covering then usually holds; it is still tested).
-     */
-    private static boolean clearOf(Coordinate[] a, Coordinate p0, Coordinate t0) {
+    private static boolean clearOf(Coordinate[] ca, Coordinate p0, Coordinate t0) {
         // the spike less a millionth at each end: its ends lie on a's or b's ring, where rounding decides the side
         double dx = 1e-6 * (t0.x - p0.x);
         double dy = 1e-6 * (t0.y - p0.y);
         Coordinate p = new Coordinate(p0.x + dx, p0.y + dy);
         Coordinate t = new Coordinate(t0.x - dx, t0.y - dy);
-        int n = a.length;
-        if (org.locationtech.jts.algorithm.RayCrossingCounter.locatePointInRing(t, closed(a))
-                == org.locationtech.jts.geom.Location.INTERIOR) {
+        if (RayCrossingCounter.locatePointInRing(t, ca) == Location.INTERIOR) {
             return false;
         }
-        for (int i = 0; i < n; i++) {
-            Coordinate s = a[i];
-            Coordinate e = a[(i + 1) % n];
+        for (int i = 0; i + 1 < ca.length; i++) {
+            Coordinate s = ca[i];
+            Coordinate e = ca[i + 1];
             int o1 = org.locationtech.jts.algorithm.Orientation.index(p, t, s);
             int o2 = org.locationtech.jts.algorithm.Orientation.index(p, t, e);
             int o3 = org.locationtech.jts.algorithm.Orientation.index(s, e, p);
@@ -553,7 +1077,7 @@ final class SlotSpike {
         return s;
     }
 
-    /** The most sides a ragged end wall ({@link #byRaggedEnd}) may have. */
+    /** The most sides a ragged end wall ({@link Search#raggedCandidates}) may have. */
     static final int RAGGED = 12;
 
     /**
@@ -561,68 +1085,6 @@ final class SlotSpike {
      * (degrees); one of them must be within {@link #STRAIGHT}.
      */
     static final double LOOSE = 8;
-
-    /**
-     * The longest shell's notch in this part whose end wall is ragged (a chain of 2 to {@value #RAGGED} sides of a
-     * off b, from k to k2, whose length is at most 2.5 × the distance across it: no long wall inside), or null. The
-     * walls beside it (past jogs) run back to b's ring each within {@value #LOOSE}° of square to b's side there, one
-     * within {@value #STRAIGHT}° (a's notch with walls a few degrees off parallel, 417551092); the spike runs from
-     * the chain's middle T, square to b's side, inside the part; T is matched to k. A wall that runs on far along
-     * b's side past the mouth ({@link #wallsEndAtMouth}) is not a slot's.
-     */
-    private static Slot byRaggedEnd(GeometryFactory f, Polygon part, Coordinate[] a, Coordinate[] b, boolean[] offB,
-            double tol, org.locationtech.jts.geom.Envelope near) {
-        int n = a.length;
-        List<Slot> found = new ArrayList<>();
-        double cosLoose = Math.cos(Math.toRadians(LOOSE));
-        for (int k = 0; k < n; k++) {
-            double chain = 0;
-            for (int m = 1; m <= RAGGED && m < n / 2; m++) {
-                int k2 = (k + m) % n;
-                int prev = (k2 - 1 + n) % n;
-                if (!offB[prev] || !offB[k2] || !near.contains(a[k2])) {
-                    break;
-                }
-                chain += a[prev].distance(a[k2]);
-                double span = a[k].distance(a[k2]);
-                if (m < 2 || chain > 2.5 * span) {
-                    continue;
-                }
-                double[] in = wallBeside(a, k, -1, span / 4);
-                double[] out = wallBeside(a, k2, 1, span / 4);
-                if (in[0] * -out[0] + in[1] * -out[1] < Math.cos(Math.toRadians(2 * LOOSE))) {
-                    continue; // cheapest first
-                }
-                double[] u = unit(new Coordinate(0, 0), new Coordinate(out[0] - in[0], out[1] - in[1]));
-                double[] hit = {Double.POSITIVE_INFINITY, -1};
-                if (Math.abs((a[k2].x - a[k].x) * u[0] + (a[k2].y - a[k].y) * u[1]) > span / 2
-                        || ray(b, mid(a[k], a[k2]), u, hit) < 0) {
-                    // the chain runs across the slot (within 60° of square to its walls), not along a wall
-                    continue;
-                }
-                double[] d = unit(b[(int) hit[1]], b[((int) hit[1] + 1) % b.length]);
-                double[] v = {d[1], -d[0]}; // out of b
-                double l = -(v[0] * in[0] + v[1] * in[1]);
-                double r = v[0] * out[0] + v[1] * out[1];
-                if (Math.min(l, r) < cosLoose || Math.max(l, r) < Math.cos(Math.toRadians(STRAIGHT))) {
-                    continue;
-                }
-                Slot c = wallsEndAtMouth(a, wallsReach(a, along(a, b, k, k2, v, tol, LOOSE), v), v, span / 4);
-                if (c != null && clearOf(a, c.p(), c.t())) {
-                    found.add(c);
-                }
-            }
-        }
-        // the longest whose spike runs inside the part (the costly test last, longest first)
-        found.sort(Comparator.comparingDouble(Slot::length).reversed());
-        Geometry covering = found.isEmpty() ? null : part.buffer(tol);
-        for (Slot c : found) {
-            if (covering.covers(f.createLineString(new Coordinate[] {c.p(), c.t()}))) {
-                return c;
-            }
-        }
-        return null;
-    }
 
     /**
      * The direction (along the ring) of the first side of a from vertex {@code from} (step −1: the side arriving
@@ -646,45 +1108,6 @@ final class SlotSpike {
     /** How many jogs at an end wall's corner {@link #wallBeside} looks past. */
     static final int JOGS = 3;
 
-    /**
-     * The slot with end wall k whose centre line runs along u inside the part; else, of those whose line turns from
-     * u by at most {@link #WALLS} (in steps of a degree) and runs inside it, the one whose line keeps farthest from
-     * a's ring (down the middle of a slot whose walls jog, through its narrowest place); or null.
-     */
-    private static Slot widest(GeometryFactory f, Coordinate[] a, Coordinate[] b, int k, double[] u, double tol,
-            Geometry covering, IndexedFacetDistance toA, double walls) {
-        Slot straight = along(a, b, k, u, tol, walls);
-        if (straight != null && covering.covers(f.createLineString(new Coordinate[] {straight.p(), straight.t()}))) {
-            return straight; // along the walls' own direction: they keep it (and their right angles)
-        }
-        if (walls < WALLS) {
-            // else square to b's side where u meets it: a's walls, within STRAIGHT of it, turn as b's sides do
-            Slot square = squareToB(a, b, k, u, tol, walls);
-            return square != null && clearOf(a, square.p(), square.t())
-                    && covering.covers(f.createLineString(new Coordinate[] {square.p(), square.t()})) ? square : null;
-        }
-        Slot best = null;
-        double clearance = -1;
-        for (int deg = (int) -WALLS; deg <= WALLS; deg++) {
-            double r = Math.toRadians(deg);
-            double[] v = {u[0] * Math.cos(r) - u[1] * Math.sin(r), u[0] * Math.sin(r) + u[1] * Math.cos(r)};
-            Slot c = along(a, b, k, v, tol, walls);
-            if (c == null || !covering.covers(f.createLineString(new Coordinate[] {c.p(), c.t()}))) {
-                continue;
-            }
-            double least = Double.POSITIVE_INFINITY;
-            for (int i = 1; i < 10; i++) {
-                double w = i / 10.0;
-                Coordinate q = new Coordinate(c.t().x + w * (c.p().x - c.t().x), c.t().y + w * (c.p().y - c.t().y));
-                least = Math.min(least, toA.distance(f.createPoint(q)));
-            }
-            if (least > clearance) {
-                clearance = least;
-                best = c;
-            }
-        }
-        return best;
-    }
 
     /**
      * The slot with end wall k of a shell's notch that bends once on its way in, or null: its walls run back from
@@ -693,11 +1116,11 @@ final class SlotSpike {
      * the inner leg's centre line to C, where that meets the outer leg's centre line, and on along it to P on b's
      * ring; the outer leg's line is square to b's side there (within {@link #SQUARE}, else turned square if
      * within {@link #STRAIGHT}, the inner leg's turned with it, so the spike keeps a's angle at the bend). C is
-     * matched to the walls' corners. The spike must run inside the part, longer than {@value #ASPECT} × the
-     * wider leg's width.
+     * matched to the walls' corners. The spike (still to be tested to run inside the part) must be longer than
+     * {@value #ASPECT} × the wider leg's width.
      */
-    private static Slot bent(GeometryFactory f, Coordinate[] a, Coordinate[] b, int k, double[] u, double tol,
-            Geometry covering, double walls) {
+    private static Slot bent(Coordinate[] a, Coordinate[] b, Coordinate[] ca, int k, double[] u, double tol,
+            double walls) {
         int n = a.length;
         int k1 = (k + 1) % n;
         Coordinate t = mid(a[k], a[k1]);
@@ -735,8 +1158,7 @@ final class SlotSpike {
                 Math.max(halfWidth(a, left, cl, c, v1, hit[0]), halfWidth(a, cr, right, c, v1, hit[0])));
         if (left < 0 || right < 0 || left == right || !(inner + hit[0] > ASPECT * width)
                 || p.distance(b[side]) <= tol || p.distance(b[(side + 1) % b.length]) <= tol
-                || !clearOf(a, p, c) || !clearOf(a, c, t)
-                || !covering.covers(f.createLineString(new Coordinate[] {p, c, t}))) {
+                || !clearOf(ca, p, c) || !clearOf(ca, c, t)) {
             return null;
         }
         return new Slot(side, p, t, left, k, right, false, new Bend(c, cl, cr));
@@ -967,25 +1389,6 @@ final class SlotSpike {
             }
         }
         return starts == 1 ? start : -1;
-    }
-
-    /** Where a's side from the mouth corner m (on or beyond b's ring) to the inner vertex i meets b's ring. */
-    private static Coordinate crossing(GeometryFactory f, Coordinate m, Coordinate i, LinearRing ringB) {
-        // the points where side m-i meets b's ring, as the overlay's noder finds them (the same robust segment
-        // intersector), without building an overlay per side of a
-        RobustLineIntersector li = new RobustLineIntersector();
-        Coordinate[] r = ringB.getCoordinates();
-        Coordinate best = null;
-        for (int j = 0; j + 1 < r.length; j++) {
-            li.computeIntersection(m, i, r[j], r[j + 1]);
-            for (int k = 0; k < li.getIntersectionNum(); k++) {
-                Coordinate c = li.getIntersection(k);
-                if (best == null || c.distance(i) < best.distance(i)) {
-                    best = c.copy();
-                }
-            }
-        }
-        return best != null ? best : DistanceOp.nearestPoints(ringB, f.createPoint(m))[0];
     }
 
     /** The side of the ring nearest the point. */

@@ -10,7 +10,6 @@ import java.util.function.IntConsumer;
 import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.GeometryFactory;
 import org.locationtech.jts.geom.Polygon;
-import org.locationtech.jts.operation.distance.IndexedFacetDistance;
 import org.locationtech.jts.operation.overlayng.OverlayNG;
 import org.locationtech.jts.operation.overlayng.OverlayNGRobust;
 import org.tafbm.construction.RingPlan;
@@ -227,14 +226,9 @@ public final class PlanSplit {
                 SlotSpike.of(ps[i].f, ps[i].shellA, ps[i].shellB, false);
             }
         });
-        s.put("  SlotSpike sub: polygons+IndexedFacetDistance offB", i -> {
+        s.put("  SlotSpike sub: search before the overlay (all searched)", i -> {
             if (ps[i].searched) {
-                offB(ps[i]);
-            }
-        });
-        s.put("  SlotSpike sub: offB+reflex+locator (anyPocket)", i -> {
-            if (ps[i].searched) {
-                reachesOverlay(ps[i]);
+                SlotSpike.search(ps[i].f, ps[i].shellA, ps[i].shellB, false);
             }
         });
         s.put("  SlotSpike sub: overlay b - a (pairs reaching it)", i -> {
@@ -288,44 +282,9 @@ public final class PlanSplit {
         return s;
     }
 
-    private static boolean[] offB(Pair p) {
-        Polygon pb = p.f.createPolygon(closed(p.shellB));
-        p.f.createPolygon(closed(p.shellA));
-        double tol = 1e-6 * Math.sqrt(pb.getArea());
-        IndexedFacetDistance toB = new IndexedFacetDistance(pb.getExteriorRing());
-        boolean[] off = new boolean[p.shellA.length];
-        for (int i = 0; i < off.length; i++) {
-            off[i] = toB.distance(p.f.createPoint(p.shellA[i])) > tol;
-        }
-        return off;
-    }
-
-    /** SlotSpike.anyPocket for a shell, replayed: whether SlotSpike.of reaches its overlay. */
+    /** Whether SlotSpike.of reaches its overlay for the pair's shells. */
     private static boolean reachesOverlay(Pair p) {
-        boolean[] off = offB(p);
-        Coordinate[] a = p.shellA;
-        int n = a.length;
-        boolean reflex = false;
-        for (int i = 0; i < n && !reflex; i++) {
-            reflex = off[i] && org.locationtech.jts.algorithm.Orientation.index(a[(i - 1 + n) % n], a[i],
-                    a[(i + 1) % n]) == org.locationtech.jts.algorithm.Orientation.CLOCKWISE;
-        }
-        if (!reflex) {
-            return false;
-        }
-        var in = new org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator(
-                p.f.createPolygon(closed(p.shellB)));
-        boolean previous = false;
-        boolean first = false;
-        for (int i = 0; i < n; i++) {
-            boolean pocket = off[i] && in.locate(a[i]) == org.locationtech.jts.geom.Location.INTERIOR;
-            if (pocket && previous) {
-                return true;
-            }
-            first = i == 0 ? pocket : first;
-            previous = pocket;
-        }
-        return previous && first;
+        return SlotSpike.search(p.f, p.shellA, p.shellB, false) != null;
     }
 
     private static ValidityRepair.ShellMatch spikedShell(Pair p) {
