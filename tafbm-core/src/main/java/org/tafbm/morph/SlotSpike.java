@@ -485,6 +485,9 @@ final class SlotSpike {
         private List<Ragged> ragged = List.of();
         private boolean[] offA;
         private byte[] sideNearB; // per side of a: 0 not known, 1 within DEEP × tol of b's ring, 2 not
+        private byte[] crowded; // per vertex of a: 0 not known, 1 a side of a not its own within DEEP × tol, 2 not
+        private final double[] sideLength; // side i of a, from i to i + 1: its length, as Coordinate.distance
+        private final double[][] sideDirection; // and its direction, as unit()
 
         Search(GeometryFactory f, Coordinate[] a, Coordinate[] b, boolean holes) {
             this.f = f;
@@ -497,6 +500,12 @@ final class SlotSpike {
             cb = closed(b);
             pb = f.createPolygon(cb);
             tol = 1e-6 * Math.sqrt(pb.getArea());
+            sideLength = new double[n];
+            sideDirection = new double[n][];
+            for (int i = 0; i < n; i++) {
+                sideLength[i] = a[i].distance(a[(i + 1) % n]);
+                sideDirection[i] = unit(a[i], a[(i + 1) % n]);
+            }
             offB = new boolean[n];
             for (int i = 0; i < n; i++) {
                 // the distance to b's ring above tol: as IndexedFacetDistance finds it, the least pointToSegment
@@ -578,12 +587,35 @@ final class SlotSpike {
                             true);
         }
 
+        /**
+         * {@link SlotSpike#wallBeside} from the sides' lengths and directions made once (the same values: a side's
+         * length and direction do not depend on which way along it they are asked, hypot ignoring signs).
+         */
+        private double[] wallBeside(int from, int step, double jog) {
+            int i = from;
+            for (int s = 0; s < JOGS; s++) {
+                int j = ((i + step) % n + n) % n;
+                if (sideLength[step < 0 ? j : i] >= jog) {
+                    break;
+                }
+                i = j;
+            }
+            int j = ((i + step) % n + n) % n;
+            return step < 0 ? sideDirection[j] : sideDirection[i];
+        }
+
         /** Per corner of b, whether it lies off a's ring (as {@link #mouthCorner} asks). */
         private boolean[] offA() {
             if (offA == null) {
                 offA = new boolean[b.length];
                 for (int k = 0; k < b.length; k++) {
-                    offA[k] = distanceToRing(a, b[k]) > tol;
+                    // distanceToRing(a, b[k]) > tol: no side of a within tol
+                    boolean near = false;
+                    for (int i = 0; i < n && !near; i++) {
+                        near = !far(b[k], a[i], a[(i + 1) % n], tol)
+                                && projectedDistance(a[i], a[(i + 1) % n], b[k]) <= tol;
+                    }
+                    offA[k] = !near;
                 }
             }
             return offA;
@@ -661,19 +693,26 @@ final class SlotSpike {
             if (sideNearB[s] == 0) {
                 boolean near = false;
                 for (int k = 0; k + 1 < cb.length && !near; k++) {
-                    near = Distance.segmentToSegment(a[s], a[(s + 1) % n], cb[k], cb[k + 1]) <= DEEP * tol;
+                    near = !far(a[s], a[(s + 1) % n], cb[k], cb[k + 1], DEEP * tol)
+                            && Distance.segmentToSegment(a[s], a[(s + 1) % n], cb[k], cb[k + 1]) <= DEEP * tol;
                 }
                 sideNearB[s] = (byte) (near ? 1 : 2);
             }
             if (sideNearB[s] == 1) {
                 return false;
             }
-            for (int k = 0; k < n; k++) {
-                if (k != i && (k + 1) % n != i && Distance.pointToSegment(a[i], a[k], a[(k + 1) % n]) <= DEEP * tol) {
-                    return false;
-                }
+            if (crowded == null) {
+                crowded = new byte[n];
             }
-            return true;
+            if (crowded[i] == 0) {
+                boolean near = false;
+                for (int k = 0; k < n && !near; k++) {
+                    near = k != i && (k + 1) % n != i && !far(a[i], a[k], a[(k + 1) % n], DEEP * tol)
+                            && Distance.pointToSegment(a[i], a[k], a[(k + 1) % n]) <= DEEP * tol;
+                }
+                crowded[i] = (byte) (near ? 1 : 2);
+            }
+            return crowded[i] == 2;
         }
 
         /** Whether the run's spike from the middle of its mouth could be a slot's ({@link #slot}'s tests). */
@@ -808,10 +847,13 @@ final class SlotSpike {
                 return null;
             }
             double jog = a[k].distance(a[k1]) / 4;
-            double[] in = wallBeside(a, k, -1, jog);
-            double[] out = wallBeside(a, k1, 1, jog);
+            double[] in = wallBeside(k, -1, jog);
+            double[] out = wallBeside(k1, 1, jog);
             if (in[0] * -out[0] + in[1] * -out[1] < Math.cos(Math.toRadians(walls))) {
                 return null; // the walls beside the end wall are not opposite
+            }
+            if (deep(mid(a[k], a[k1]))) {
+                return null; // its middle is farther than tol from every part: the parts' search skips it
             }
             double[] u = unit(new Coordinate(0, 0), new Coordinate(out[0] - in[0], out[1] - in[1]));
             Slot straight = along(a, b, k, u, tol, walls);
@@ -923,13 +965,13 @@ final class SlotSpike {
                     if (!offB[prev] || !offB[k2]) {
                         break; // (a part's search stops, too, at the first vertex outside the part's envelope)
                     }
-                    chain += a[prev].distance(a[k2]);
+                    chain += sideLength[prev];
                     double span = a[k].distance(a[k2]);
                     if (m < 2 || chain > 2.5 * span) {
                         continue;
                     }
-                    double[] in = wallBeside(a, k, -1, span / 4);
-                    double[] out = wallBeside(a, k2, 1, span / 4);
+                    double[] in = wallBeside(k, -1, span / 4);
+                    double[] out = wallBeside(k2, 1, span / 4);
                     if (in[0] * -out[0] + in[1] * -out[1] < Math.cos(Math.toRadians(2 * LOOSE))) {
                         continue; // cheapest first
                     }
@@ -1002,6 +1044,9 @@ final class SlotSpike {
     /** Whether a side of the closed ring lies nearer q than d (or as near, when inclusive): Distance.pointToSegment. */
     private static boolean nearRing(Coordinate[] ring, Coordinate q, double d, boolean inclusive) {
         for (int j = 0; j + 1 < ring.length; j++) {
+            if (far(q, ring[j], ring[j + 1], d)) {
+                continue;
+            }
             double s = Distance.pointToSegment(q, ring[j], ring[j + 1]);
             if (s < d || inclusive && s == d) {
                 return true;
@@ -1019,17 +1064,35 @@ final class SlotSpike {
         return least;
     }
 
+    /**
+     * Whether q lies outside the side's envelope grown by 2d: then it is more than d from the side by far more than
+     * the rounding of a point-to-segment distance, and no such distance need be computed to say so.
+     */
+    private static boolean far(Coordinate q, Coordinate s, Coordinate e, double d) {
+        double m = 2 * d;
+        return q.x + m < Math.min(s.x, e.x) || q.x - m > Math.max(s.x, e.x) || q.y + m < Math.min(s.y, e.y)
+                || q.y - m > Math.max(s.y, e.y);
+    }
+
+    /** Whether the envelopes of the two segments, grown by 2d, do not meet: then they lie more than d apart. */
+    private static boolean far(Coordinate s0, Coordinate e0, Coordinate s1, Coordinate e1, double d) {
+        double m = 2 * d;
+        return Math.max(s0.x, e0.x) + m < Math.min(s1.x, e1.x) || Math.min(s0.x, e0.x) - m > Math.max(s1.x, e1.x)
+                || Math.max(s0.y, e0.y) + m < Math.min(s1.y, e1.y) || Math.min(s0.y, e0.y) - m > Math.max(s1.y, e1.y);
+    }
+
     /** The point at w of the way from s to e. */
     private static Coordinate at(Coordinate s, Coordinate e, double w) {
         return new Coordinate(s.x + w * (e.x - s.x), s.y + w * (e.y - s.y));
     }
 
-    private static double distanceToRing(Coordinate[] ring, Coordinate c) {
-        double least = Double.POSITIVE_INFINITY;
-        for (int i = 0; i < ring.length; i++) {
-            least = Math.min(least, project(ring[i], ring[(i + 1) % ring.length], c).distance(c));
-        }
-        return least;
+    /** {@code project(s, e, c).distance(c)}, the same arithmetic without making the point. */
+    private static double projectedDistance(Coordinate s, Coordinate e, Coordinate c) {
+        double dx = e.x - s.x;
+        double dy = e.y - s.y;
+        double t = ((c.x - s.x) * dx + (c.y - s.y) * dy) / (dx * dx + dy * dy);
+        t = Math.max(0, Math.min(1, t));
+        return Math.hypot(s.x + t * dx - c.x, s.y + t * dy - c.y);
     }
 
     /**
