@@ -37,11 +37,14 @@ public final class RingPlan {
     /**
      * Per side i, interleaved at {@code STRIDE * i} (one array read in order, which matters when a renderer walks
      * many plans): its unit direction at g = 1 (in a) dirAx, dirAy and its target direction at g = 0 dirBx,
-     * dirBy; its length λ_i(g) = p_i + q_i·g as p, q (eq. 10-13 before the closure correction); whether its
-     * direction changes with g (then it is normalized at each g) and {@link #emit}, as 1 or 0.
+     * dirBy; its length λ_i(g) = p_i + q_i·g as p, q (eq. 10-13 before the closure correction). Whether its
+     * direction changes with g (then it is normalized at each g) is dirA ≠ dirB, compared where it is read: no flag
+     * is stored, as the bytes a plan makes at(g) read decide its cost once a renderer's plans outgrow the cache.
      */
     private final double[] packed;
-    private static final int STRIDE = 8;
+    private static final int STRIDE = 6;
+    /** The plan's side count (kept here so that at(g) need not read another array's length). */
+    private final int sides;
     private final int outCount;
     /** The pinned side's start: a plan vertex that moves on a straight line, at pinA in a and pinB in b. */
     private final int pin;
@@ -54,11 +57,13 @@ public final class RingPlan {
     private final double tiny;
     /**
      * Per output vertex, a box {minx, miny, maxx, maxy} it stays in over 0 &lt; g &lt; 1 (sampled at plan time,
-     * widened by the largest step between samples), or null for rings too large to bother; and the pairs of
-     * output sides whose boxes meet: the only pairs that can cross while every vertex is in its box.
+     * widened by the largest step between samples; as floats relative to pinA, rounded outward:
+     * {@link Validity#encodeBoxes}), or null for rings too large to bother; and the pairs of output sides whose boxes
+     * meet, as unsigned bytes (at most {@value Validity#SCAN_LIMIT} sides): the only pairs that can cross while
+     * every vertex is in its box. Half the bytes of doubles and ints, for the same decisions.
      */
-    private final double[] boxes;
-    private final int[] candidates;
+    private final float[] boxes;
+    private final byte[] candidates;
     /** Per plan side, the side of the matched a ring it lies on (−1 for an inserted b side), and its subset. */
     private final int[] source;
     private final int[] subset;
@@ -68,6 +73,7 @@ public final class RingPlan {
 
     private RingPlan(Sides sides, int pin, Coordinate pinA, Coordinate pinB, int startB, int sizeB) {
         int n = sides.size;
+        this.sides = n;
         source = java.util.Arrays.copyOf(sides.source, n);
         subset = java.util.Arrays.copyOf(sides.subset, n);
         this.startB = startB;
@@ -78,11 +84,9 @@ public final class RingPlan {
         double[] dirBy = sides.dirBy;
         double[] p = sides.p;
         double[] q = sides.q;
-        boolean[] turns = new boolean[n];
         emit = new boolean[n];
         int count = 0;
         for (int i = 0; i < n; i++) {
-            turns[i] = dirAx[i] != dirBx[i] || dirAy[i] != dirBy[i];
             int next = (i + 1) % n;
             // the vertex at the end of side i is collinear at every g when both sides turn alike
             boolean same = dirAx[i] == dirAx[next] && dirAy[i] == dirAy[next] && dirBx[i] == dirBx[next]
@@ -101,8 +105,6 @@ public final class RingPlan {
             packed[k + 3] = dirBy[i];
             packed[k + 4] = p[i];
             packed[k + 5] = q[i];
-            packed[k + 6] = turns[i] ? 1 : 0;
-            packed[k + 7] = emit[i] ? 1 : 0;
         }
         this.pin = pin;
         this.pinAx = pinA.x;
@@ -116,8 +118,9 @@ public final class RingPlan {
         this.tiny = 1e-9 * perimeter;
         this.homogeneousSides = sides.homogeneous;
         double[] sampled = count + 1 <= Validity.SCAN_LIMIT + 1 ? sampleBoxes() : null;
-        this.boxes = sampled;
-        this.candidates = sampled == null ? null : candidatePairs(sampled, count);
+        this.boxes = sampled == null ? null : Validity.encodeBoxes(sampled, pinAx, pinAy);
+        this.candidates = sampled == null ? null
+                : candidatePairs(Validity.decodeBoxes(boxes, pinAx, pinAy), count);
     }
 
     private static final double[] SAMPLES = {1.0 / 256, 1.0 / 16, 2.0 / 16, 3.0 / 16, 4.0 / 16, 5.0 / 16, 6.0 / 16,
@@ -172,7 +175,7 @@ public final class RingPlan {
      * null or its ring has not the regular {@code outCount + 1} coordinates.
      */
     private boolean regularAt(double g, double[] xy) {
-        int n = source.length;
+        int n = sides;
         double h = 1 - g;
         double[] u = firstPass(g, h);
         double cx = u[3 * n];
@@ -208,8 +211,8 @@ public final class RingPlan {
                 + Math.abs(xy[2 * written - 1] - xy[1]) < tiny);
     }
 
-    /** Non-adjacent output sides (i, j) whose end-vertex boxes overlap, flattened. */
-    private static int[] candidatePairs(double[] box, int n) {
+    /** Non-adjacent output sides (i, j) whose end-vertex boxes overlap, flattened, as unsigned bytes. */
+    private static byte[] candidatePairs(double[] box, int n) {
         // each side's box (the union of its end vertices' boxes), once
         double[] side = new double[4 * n];
         for (int i = 0; i < n; i++) {
@@ -241,7 +244,11 @@ public final class RingPlan {
                 out[size++] = j;
             }
         }
-        return java.util.Arrays.copyOf(out, size);
+        byte[] pairs = new byte[size];
+        for (int k = 0; k < size; k++) {
+            pairs[k] = (byte) out[k]; // n <= SCAN_LIMIT = 256: every index fits an unsigned byte
+        }
+        return pairs;
     }
 
     /**
@@ -254,7 +261,7 @@ public final class RingPlan {
         if (boxes == null || ring.length != outCount + 1) {
             return Validity.isSimpleShell(ring, factory);
         }
-        int verdict = Validity.isSimpleCcwRingInBoxes(ring, boxes, candidates);
+        int verdict = Validity.isSimpleCcwRingInBoxes(ring, pinAx, pinAy, boxes, candidates);
         return verdict == Validity.OUT_OF_BOX ? Validity.isSimpleShell(ring, factory) : verdict == Validity.SIMPLE;
     }
 
@@ -494,7 +501,7 @@ public final class RingPlan {
      * more than 1,024 sides allocate a fresh one).
      */
     public Coordinate[] at(double g) {
-        int n = source.length;
+        int n = sides;
         double h = 1 - g;
         double[] u = firstPass(g, h);
         double cx = u[3 * n];
@@ -519,7 +526,7 @@ public final class RingPlan {
                 continue; // a side that has all but vanished (g near 0 or 1): its end merges into its start
             }
             // (a vanished side whose start was left out as collinear keeps its end instead: that is the corner)
-            boolean emits = packed[STRIDE * i + 7] != 0;
+            boolean emits = emit[i];
             if (emits && written < outCount) {
                 out[written++] = new Coordinate(x, y);
             }
@@ -550,7 +557,7 @@ public final class RingPlan {
      * last piece ends (pieces are consecutive, cyclically).
      */
     public int[] sideOfA(int k) {
-        int n = source.length;
+        int n = sides;
         int first = -1;
         for (int i = 0; i < n; i++) {
             if (source[i] == k && source[(i - 1 + n) % n] != k) {
@@ -580,7 +587,7 @@ public final class RingPlan {
      * hole (rings holds the holes of the other cuts, in order). Allocates working arrays of the plan's size.
      */
     public Coordinate[][] atCut(double g, int[][] cuts) {
-        int n = source.length;
+        int n = sides;
         double[] xs = new double[n];
         double[] ys = new double[n];
         if (!positions(g, xs, ys)) {
@@ -640,7 +647,7 @@ public final class RingPlan {
 
     /** The closed ring through the listed plan vertices, without collinear (non-junction) or vanished ones. */
     private Coordinate[] ringOf(int[] order, int size, double[] xs, double[] ys, boolean[] junction) {
-        int n = source.length;
+        int n = sides;
         java.util.List<Coordinate> out = new java.util.ArrayList<>(size + 1);
         for (int k = 0; k < size; k++) {
             int v = order[k];
@@ -665,7 +672,7 @@ public final class RingPlan {
 
     /** Every plan vertex's position at g (vertex i starts side i) into xs, ys; false when a side would flip. */
     private boolean positions(double g, double[] xs, double[] ys) {
-        int n = source.length;
+        int n = sides;
         double h = 1 - g;
         double[] u = firstPass(g, h);
         double cx = u[3 * n];
@@ -695,7 +702,7 @@ public final class RingPlan {
      * λ'_i = λ_i(1 − u_iᵀc) that closes the ring.
      */
     private double[] firstPass(double g, double h) {
-        int n = source.length;
+        int n = sides;
         double ex = 0;
         double ey = 0;
         double mxx = 0;
@@ -704,10 +711,14 @@ public final class RingPlan {
         double[] u = scratch(3 * n + 2);
         double[] d = packed;
         for (int i = 0, k = 0; i < n; i++, k += STRIDE) {
-            double vx = g * d[k] + h * d[k + 2];
-            double vy = g * d[k + 1] + h * d[k + 3];
+            double ax = d[k];
+            double ay = d[k + 1];
+            double bx = d[k + 2];
+            double by = d[k + 3];
+            double vx = g * ax + h * bx;
+            double vy = g * ay + h * by;
             // a side that turns is normalized (nlerp); one that does not keeps the lerp (its norm times 1, exactly)
-            double inv = d[k + 6] != 0 ? 1 / Math.sqrt(vx * vx + vy * vy) : 1;
+            double inv = ax != bx | ay != by ? 1 / Math.sqrt(vx * vx + vy * vy) : 1;
             double ux = vx * inv;
             double uy = vy * inv;
             double l = d[k + 4] + d[k + 5] * g;

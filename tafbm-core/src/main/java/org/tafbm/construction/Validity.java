@@ -275,12 +275,15 @@ public final class Validity {
 
     /**
      * {@link #isSimpleCcwRing(Coordinate[], int[])} in one pass for a ring of at most {@value #SCAN_LIMIT}
-     * vertices whose vertex v the caller expects in the box {minx, miny, maxx, maxy} at {@code 4v} of boxes, and
-     * whose listed pairs are those whose boxes meet: {@link #OUT_OF_BOX} when a vertex is outside its box and no
-     * test failed (then only the full test can say simple), else {@link #SIMPLE} or {@link #NOT_SIMPLE}, the full
-     * test's decision ({@link #isSimpleCcwRing(Coordinate[])}: a failed test here fails it as well).
+     * vertices whose vertex v the caller expects in a box, and whose listed pairs (unsigned bytes, flattened side
+     * indices) are those whose boxes meet: {@link #OUT_OF_BOX} when a vertex is outside its box and no test failed
+     * (then only the full test can say simple), else {@link #SIMPLE} or {@link #NOT_SIMPLE}, the full test's
+     * decision ({@link #isSimpleCcwRing(Coordinate[])}: a failed test here fails it as well). Vertex v is in its box
+     * when (x − ox, y − oy), rounded as doubles, lies in {minx, miny, maxx, maxy} at {@code 4v} of boxes (made by
+     * {@link #encodeBoxes}; the caller's pairs are those that meet by {@link #decodeBoxes}, which covers every
+     * point that passes).
      */
-    public static int isSimpleCcwRingInBoxes(Coordinate[] r, double[] boxes, int[] pairs) {
+    public static int isSimpleCcwRingInBoxes(Coordinate[] r, double ox, double oy, float[] boxes, byte[] pairs) {
         int n = r.length - 1;
         if (n < 3) {
             return NOT_SIMPLE;
@@ -300,8 +303,10 @@ public final class Validity {
             Coordinate t = r[i + 2 <= n ? i + 2 : 1];
             double tx = t.x;
             double ty = t.y;
+            double dx = px - ox;
+            double dy = py - oy;
             // | rather than ||: a vertex is nearly always inside, and one branch predicts better than four
-            inBoxes &= !(px < boxes[4 * i] | py < boxes[4 * i + 1] | px > boxes[4 * i + 2] | py > boxes[4 * i + 3]);
+            inBoxes &= !(dx < boxes[4 * i] | dy < boxes[4 * i + 1] | dx > boxes[4 * i + 2] | dy > boxes[4 * i + 3]);
             if (px == qx && py == qy || foldsBack(qx - px, qy - py, tx - qx, ty - qy) && collinear(p, q, t)) {
                 return NOT_SIMPLE; // (p.equals2D(q): the same comparisons)
             }
@@ -320,6 +325,79 @@ public final class Validity {
             return NOT_SIMPLE;
         }
         return inBoxes ? SIMPLE : OUT_OF_BOX;
+    }
+
+    /** Whether any listed pair of sides (flattened unsigned byte indices) meets. */
+    private static boolean anyPairMeets(Coordinate[] r, byte[] pairs) {
+        for (int k = 0; k < pairs.length; k += 2) {
+            int i = pairs[k] & 0xff;
+            int j = pairs[k + 1] & 0xff;
+            Coordinate p0 = r[i];
+            Coordinate p1 = r[i + 1];
+            if (!outsideBox(Math.min(p0.x, p1.x), Math.min(p0.y, p1.y), Math.max(p0.x, p1.x), Math.max(p0.y, p1.y),
+                    r[j], r[j + 1]) && intersects(p0, p1, r[j], r[j + 1])) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /**
+     * Boxes {minx, miny, maxx, maxy, ...} as floats relative to (ox, oy) for {@link #isSimpleCcwRingInBoxes}, each
+     * bound rounded outward from the double offset: subtracting ox rounds monotonically, so a point inside a box
+     * gives an offset inside the float box.
+     *
+     * @param box the boxes, 4 doubles each
+     * @param ox the origin's x
+     * @param oy the origin's y
+     * @return the float boxes, of the same length
+     */
+    public static float[] encodeBoxes(double[] box, double ox, double oy) {
+        float[] f = new float[box.length];
+        for (int k = 0; k < box.length; k += 4) {
+            f[k] = down(box[k] - ox);
+            f[k + 1] = down(box[k + 1] - oy);
+            f[k + 2] = up(box[k + 2] - ox);
+            f[k + 3] = up(box[k + 3] - oy);
+        }
+        return f;
+    }
+
+    /**
+     * Double boxes that hold every point passing {@link #isSimpleCcwRingInBoxes}'s test of the float boxes: a point
+     * whose rounded offset lies in a float box is within half an ulp of the box's largest offset of it, and each
+     * bound is widened by far more than that (1e-12 of the coordinates' size: micrometres in metres far from the
+     * origin of a national grid), so pairs of sides whose decoded boxes do not meet cannot meet while every vertex
+     * passes.
+     *
+     * @param f float boxes of {@link #encodeBoxes}
+     * @param ox the origin's x
+     * @param oy the origin's y
+     * @return the double boxes, of the same length
+     */
+    public static double[] decodeBoxes(float[] f, double ox, double oy) {
+        double[] box = new double[f.length];
+        for (int k = 0; k < f.length; k += 4) {
+            double mx = 1e-12 * (Math.abs(ox) + Math.max(Math.abs(f[k]), Math.abs(f[k + 2]))) + Double.MIN_NORMAL;
+            double my = 1e-12 * (Math.abs(oy) + Math.max(Math.abs(f[k + 1]), Math.abs(f[k + 3]))) + Double.MIN_NORMAL;
+            box[k] = ox + f[k] - mx;
+            box[k + 1] = oy + f[k + 1] - my;
+            box[k + 2] = ox + f[k + 2] + mx;
+            box[k + 3] = oy + f[k + 3] + my;
+        }
+        return box;
+    }
+
+    /** The largest float not above d. */
+    private static float down(double d) {
+        float f = (float) d;
+        return f > d ? Math.nextDown(f) : f;
+    }
+
+    /** The least float not below d. */
+    private static float up(double d) {
+        float f = (float) d;
+        return f < d ? Math.nextUp(f) : f;
     }
 
     /** Adjacent sides p0p1, p1p2 fold back onto each other: collinear and opposite. */

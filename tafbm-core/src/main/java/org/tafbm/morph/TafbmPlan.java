@@ -42,6 +42,8 @@ public final class TafbmPlan extends PairPlan {
     private final RingPlan shell;
     private final MatchedHole[] matchedHoles;
     private final OneSidedHole[] oneSidedHoles;
+    /** matchedHoles.length + oneSidedHoles.length, kept so that a hole-free plan's at(g) reads neither array. */
+    private final int holeCount;
     /** Per hole (matched first, then one-sided): the point a shrunk stand-in is scaled about, or null (find one). */
     private final Coordinate[] holeCentres;
     private final double matchRadius;
@@ -61,6 +63,7 @@ public final class TafbmPlan extends PairPlan {
         this.shell = shell;
         this.matchedHoles = matchedHoles.toArray(new MatchedHole[0]);
         this.oneSidedHoles = oneSidedHoles.toArray(new OneSidedHole[0]);
+        this.holeCount = this.matchedHoles.length + this.oneSidedHoles.length;
         // courtyards shut at their gate come last and are never shrunk about a fixed centre
         this.holeCentres = new Coordinate[this.matchedHoles.length + this.oneSidedHoles.length + closing.length
                 + opening.length];
@@ -172,7 +175,7 @@ public final class TafbmPlan extends PairPlan {
         }
         LinearRing shellRing = ring(outer);
         int courtyards = cut == null ? 0 : cut.length - 1;
-        int holes = matchedHoles.length + oneSidedHoles.length + courtyards;
+        int holes = holeCount + courtyards;
         if (holes == 0) {
             return MorphResult.ok(factory.createPolygon(shellRing, NO_HOLES), g);
         }

@@ -309,7 +309,12 @@ class ValidityTest {
                 boxes[4 * v + 2] = r[v].x + m + dx;
                 boxes[4 * v + 3] = r[v].y + m;
             }
-            int verdict = Validity.isSimpleCcwRingInBoxes(r, boxes, meetingPairs(boxes, n));
+            // as a plan keeps them: floats relative to an origin, the pairs found on the decoded boxes
+            double ox = r[0].x + 0.3;
+            double oy = r[0].y - 0.7;
+            float[] encoded = Validity.encodeBoxes(boxes, ox, oy);
+            int verdict = Validity.isSimpleCcwRingInBoxes(r, ox, oy, encoded,
+                    bytes(meetingPairs(Validity.decodeBoxes(encoded, ox, oy), n)));
             boolean full = Validity.isSimpleCcwRing(r);
             if (verdict == Validity.OUT_OF_BOX) {
                 outOfBox++;
@@ -328,6 +333,14 @@ class ValidityTest {
         assertThat(simple).isGreaterThan(2_000);
         assertThat(notSimple).isGreaterThan(2_000);
         assertThat(outOfBox).isGreaterThan(500);
+    }
+
+    private static byte[] bytes(int[] a) {
+        byte[] b = new byte[a.length];
+        for (int k = 0; k < a.length; k++) {
+            b[k] = (byte) a[k];
+        }
+        return b;
     }
 
     /** Non-adjacent sides (i, j) of a ring of n vertices whose boxes (spanned by their end vertices' boxes) meet. */

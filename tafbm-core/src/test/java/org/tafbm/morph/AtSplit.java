@@ -152,8 +152,8 @@ public final class AtSplit {
         long boxed = 0;
         for (int i = 0; i < shells.length; i++) {
             vertices += rings[i] == null ? 0 : rings[i].length - 1;
-            sides += ((double[]) field(shells[i], "p")).length;
-            int[] c = (int[]) field(shells[i], "candidates");
+            sides += ((int[]) field(shells[i], "source")).length;
+            byte[] c = (byte[]) field(shells[i], "candidates");
             pairs += c == null ? 0 : c.length / 2;
             boxed += c == null ? 0 : 1;
         }
