@@ -211,9 +211,8 @@ public final class RingPlan {
                 + Math.abs(xy[2 * written - 1] - xy[1]) < tiny);
     }
 
-    /** Non-adjacent output sides (i, j) whose end-vertex boxes overlap, flattened, as unsigned bytes. */
-    private static byte[] candidatePairs(double[] box, int n) {
-        // each side's box (the union of its end vertices' boxes), once
+    /** Each output side's box (the union of its end vertices' boxes; side i runs from vertex i to i + 1 mod n). */
+    private static double[] sideBoxes(double[] box, int n) {
         double[] side = new double[4 * n];
         for (int i = 0; i < n; i++) {
             int i1 = (i + 1) % n;
@@ -222,6 +221,12 @@ public final class RingPlan {
             side[4 * i + 2] = Math.max(box[4 * i + 2], box[4 * i1 + 2]);
             side[4 * i + 3] = Math.max(box[4 * i + 3], box[4 * i1 + 3]);
         }
+        return side;
+    }
+
+    /** Non-adjacent output sides (i, j) whose end-vertex boxes overlap, flattened, as unsigned bytes. */
+    private static byte[] candidatePairs(double[] box, int n) {
+        double[] side = sideBoxes(box, n);
         int[] out = new int[16];
         int size = 0;
         for (int i = 0; i < n; i++) {
@@ -258,11 +263,69 @@ public final class RingPlan {
      * is ({@link Validity#isSimpleShell}).
      */
     public boolean isSimple(Coordinate[] ring, org.locationtech.jts.geom.GeometryFactory factory) {
+        return simplicity(ring, factory) != NOT_SIMPLE;
+    }
+
+    /** {@link #simplicity}: not simple. */
+    public static final int NOT_SIMPLE = 0;
+    /** {@link #simplicity}: simple. */
+    public static final int SIMPLE = 1;
+    /** {@link #simplicity}: simple, and every vertex in its box (so {@link #meetingSides} lists all that can meet). */
+    public static final int IN_BOXES = 2;
+
+    /**
+     * {@link #isSimple}'s decision, and whether it was made with every vertex of the ring in its plan-time box:
+     * {@link #IN_BOXES}, {@link #SIMPLE} or {@link #NOT_SIMPLE}.
+     *
+     * @param ring a ring this plan made (closed, counter-clockwise as built)
+     * @param factory the factory for JTS's test of large rings
+     * @return the verdict
+     */
+    public int simplicity(Coordinate[] ring, org.locationtech.jts.geom.GeometryFactory factory) {
         if (boxes == null || ring.length != outCount + 1) {
-            return Validity.isSimpleShell(ring, factory);
+            return Validity.isSimpleShell(ring, factory) ? SIMPLE : NOT_SIMPLE;
         }
         int verdict = Validity.isSimpleCcwRingInBoxes(ring, pinAx, pinAy, boxes, candidates);
-        return verdict == Validity.OUT_OF_BOX ? Validity.isSimpleShell(ring, factory) : verdict == Validity.SIMPLE;
+        if (verdict == Validity.OUT_OF_BOX) {
+            return Validity.isSimpleShell(ring, factory) ? SIMPLE : NOT_SIMPLE;
+        }
+        return verdict == Validity.SIMPLE ? IN_BOXES : NOT_SIMPLE;
+    }
+
+    /**
+     * The pairs of sides of a ring of r and a ring of s whose plan-time boxes meet, flattened (side i of r's ring,
+     * side j of s's ring): while both rings are {@link #IN_BOXES}, no other pair can meet. A plan's ring is taken as
+     * built or, if reversed, in reverse order (as a hole is handed out: its side n − 1 − k is side k as built).
+     * Null when either plan has no boxes.
+     *
+     * @param r the first plan
+     * @param rReversed whether r's ring is reversed
+     * @param s the second plan
+     * @param sReversed whether s's ring is reversed
+     * @return the pairs, or null
+     */
+    public static int[] meetingSides(RingPlan r, boolean rReversed, RingPlan s, boolean sReversed) {
+        if (r.boxes == null || s.boxes == null) {
+            return null;
+        }
+        double[] rs = sideBoxes(Validity.decodeBoxes(r.boxes, r.pinAx, r.pinAy), r.outCount);
+        double[] ss = sideBoxes(Validity.decodeBoxes(s.boxes, s.pinAx, s.pinAy), s.outCount);
+        int[] out = new int[16];
+        int size = 0;
+        for (int i = 0; i < r.outCount; i++) {
+            for (int j = 0; j < s.outCount; j++) {
+                if (ss[4 * j + 2] < rs[4 * i] || ss[4 * j] > rs[4 * i + 2] || ss[4 * j + 3] < rs[4 * i + 1]
+                        || ss[4 * j + 1] > rs[4 * i + 3]) {
+                    continue;
+                }
+                if (size + 2 > out.length) {
+                    out = java.util.Arrays.copyOf(out, out.length * 2);
+                }
+                out[size++] = rReversed ? r.outCount - 1 - i : i;
+                out[size++] = sReversed ? s.outCount - 1 - j : j;
+            }
+        }
+        return java.util.Arrays.copyOf(out, size);
     }
 
     /** Which vertex is pinned (moves straight from a to b). */

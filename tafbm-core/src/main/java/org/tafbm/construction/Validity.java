@@ -71,12 +71,31 @@ public final class Validity {
      */
     public static boolean isValidPolygon(Coordinate[] shell, Coordinate[][] holes, int simpleHoles,
             GeometryFactory factory) {
+        return isValidPolygon(shell, holes, simpleHoles, factory, null);
+    }
+
+    /**
+     * {@link #isValidPolygon(Coordinate[], Coordinate[][], int, GeometryFactory)}, where the caller may vouch which
+     * pairs of sides can meet: {@code meeting[i][0]} the pairs (side of hole i, side of the shell), and
+     * {@code meeting[i][1 + j]} (side of hole i, side of hole j) for j &lt; i, flattened, as
+     * {@code RingPlan.meetingSides} gives them while every ring is in its boxes; only those are tested for
+     * contact, the same decision. Null: every pair.
+     *
+     * @param shell the shell, closed, found simple and counter-clockwise by the caller
+     * @param holes the holes, closed
+     * @param simpleHoles how many of the first holes the caller has found simple
+     * @param factory the factory for JTS's test of large polygons
+     * @param meeting the pairs that can meet, or null
+     * @return whether the polygon is valid by this class's rule
+     */
+    public static boolean isValidPolygon(Coordinate[] shell, Coordinate[][] holes, int simpleHoles,
+            GeometryFactory factory, int[][][] meeting) {
         int total = shell.length;
         for (Coordinate[] h : holes) {
             total += h.length;
         }
         if (total <= SCAN_LIMIT + 1 + holes.length) {
-            return holesValid(shell, holes, simpleHoles);
+            return holesValid(shell, holes, simpleHoles, meeting);
         }
         return isValidPolygon(shell, holes, factory);
     }
@@ -86,23 +105,25 @@ public final class Validity {
         if (shell.length < 4 || !(Rings.signedArea(shell) > 0) || !isSimple(shell)) {
             return false;
         }
-        return holesValid(shell, holes, 0);
+        return holesValid(shell, holes, 0, null);
     }
 
     /**
      * The scan's tests of the holes against a simple counter-clockwise shell, skipping the simplicity scan of the
      * first {@code simpleHoles} holes (simple by the caller's test of the same rule).
      */
-    private static boolean holesValid(Coordinate[] shell, Coordinate[][] holes, int simpleHoles) {
+    private static boolean holesValid(Coordinate[] shell, Coordinate[][] holes, int simpleHoles, int[][][] meeting) {
         for (int i = 0; i < holes.length; i++) {
             Coordinate[] h = holes[i];
             if (h.length < 4 || !(Math.abs(Rings.signedArea(h)) > 0) || i >= simpleHoles && !isSimple(h)
-                    || ringsMeet(h, shell) || !PointLocation.isInRing(h[0], shell)) {
+                    || meet(h, shell, meeting == null ? null : meeting[i][0])
+                    || !PointLocation.isInRing(h[0], shell)) {
                 return false;
             }
             for (int j = 0; j < i; j++) {
                 Coordinate[] o = holes[j];
-                if (ringsMeet(h, o) || PointLocation.isInRing(h[0], o) || PointLocation.isInRing(o[0], h)) {
+                if (meet(h, o, meeting == null ? null : meeting[i][1 + j]) || PointLocation.isInRing(h[0], o)
+                        || PointLocation.isInRing(o[0], h)) {
                     return false;
                 }
             }
@@ -223,16 +244,69 @@ public final class Validity {
             if (outsideBox(minx, miny, maxx, maxy, q0, q1)) {
                 continue;
             }
-            for (int i = 0; i + 1 < r.length; i++) {
-                Coordinate p0 = r[i];
-                Coordinate p1 = r[i + 1];
-                if (!outsideBox(Math.min(p0.x, p1.x), Math.min(p0.y, p1.y), Math.max(p0.x, p1.x),
-                        Math.max(p0.y, p1.y), q0, q1) && intersects(p0, p1, q0, q1)) {
-                    return true;
-                }
+            if (meetsAnySide(r, q0, q1)) {
+                return true;
             }
         }
         return false;
+    }
+
+    /**
+     * {@link #ringsMeet}'s decision, testing only the listed pairs (side i of r, side j of s, flattened) when the
+     * caller vouches that no other pair can meet (null: all pairs).
+     */
+    private static boolean meet(Coordinate[] r, Coordinate[] s, int[] pairs) {
+        if (pairs == null) {
+            return ringsMeet(r, s);
+        }
+        for (int k = 0; k < pairs.length; k += 2) {
+            Coordinate p0 = r[pairs[k]];
+            Coordinate p1 = r[pairs[k] + 1];
+            Coordinate q0 = s[pairs[k + 1]];
+            Coordinate q1 = s[pairs[k + 1] + 1];
+            if (!outsideBox(Math.min(p0.x, p1.x), Math.min(p0.y, p1.y), Math.max(p0.x, p1.x), Math.max(p0.y, p1.y),
+                    q0, q1) && intersects(p0, p1, q0, q1)) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /**
+     * Whether segment q0q1 meets any side of ring r: the sides whose box meets q0q1's, tested exactly. Each vertex
+     * of r is read once, and the box test compares the side's ends with q0q1's box ({@link #apart}), no min or max
+     * per side.
+     */
+    private static boolean meetsAnySide(Coordinate[] r, Coordinate q0, Coordinate q1) {
+        double qminx = Math.min(q0.x, q1.x);
+        double qminy = Math.min(q0.y, q1.y);
+        double qmaxx = Math.max(q0.x, q1.x);
+        double qmaxy = Math.max(q0.y, q1.y);
+        Coordinate p0 = r[0];
+        double x0 = p0.x;
+        double y0 = p0.y;
+        for (int i = 0; i + 1 < r.length; i++) {
+            Coordinate p1 = r[i + 1];
+            double x1 = p1.x;
+            double y1 = p1.y;
+            if (!apart(x0, y0, x1, y1, qminx, qminy, qmaxx, qmaxy) && intersects(p0, p1, q0, q1)) {
+                return true;
+            }
+            p0 = p1;
+            x0 = x1;
+            y0 = y1;
+        }
+        return false;
+    }
+
+    /**
+     * Whether the segment (x0, y0)(x1, y1) lies outside the box [minx, maxx] × [miny, maxy] of another segment:
+     * {@link #outsideBox}'s decision with the box's bounds found once (both ends beyond a bound is the segment's
+     * min or max beyond it; a NaN fails every comparison either way, so it never excludes a pair).
+     */
+    private static boolean apart(double x0, double y0, double x1, double y1, double minx, double miny, double maxx,
+            double maxy) {
+        return x0 > maxx & x1 > maxx | x0 < minx & x1 < minx | y0 > maxy & y1 > maxy | y0 < miny & y1 < miny;
     }
 
     /**
@@ -437,13 +511,14 @@ public final class Validity {
             double maxx = Math.max(p0.x, p1.x);
             double miny = Math.min(p0.y, p1.y);
             double maxy = Math.max(p0.y, p1.y);
-            for (int j = i + 2; j < n; j++) {
-                if (i == 0 && j == n - 1) {
-                    continue; // adjacent through the closing vertex
-                }
-                if (!outsideBox(minx, miny, maxx, maxy, r[j], r[j + 1]) && intersects(p0, p1, r[j], r[j + 1])) {
+            int last = i == 0 ? n - 1 : n; // side n - 1 is adjacent to side 0 through the closing vertex
+            Coordinate q0 = i + 2 < last ? r[i + 2] : null;
+            for (int j = i + 2; j < last; j++) {
+                Coordinate q1 = r[j + 1];
+                if (!apart(q0.x, q0.y, q1.x, q1.y, minx, miny, maxx, maxy) && intersects(p0, p1, q0, q1)) {
                     return false;
                 }
+                q0 = q1;
             }
         }
         return true;
@@ -470,11 +545,23 @@ public final class Validity {
         return closedSize <= SCAN_LIMIT + 1;
     }
 
+    /**
+     * Whether segments p0p1 and q0q1 meet (cross, touch or overlap), by JTS's robust orientation predicate. When
+     * q0 and q1 lie strictly on one side of p0p1's line (or p0, p1 of q0q1's) they cannot meet, and the other pair
+     * of predicates is not asked: an endpoint of one on the other would have orientation 0 against its line, which
+     * is affine along the other segment and so strictly signed there (the full test would find no contact either).
+     */
     static boolean intersects(Coordinate p0, Coordinate p1, Coordinate q0, Coordinate q1) {
         int o1 = Orientation.index(p0, p1, q0);
         int o2 = Orientation.index(p0, p1, q1);
+        if (o1 * o2 > 0) {
+            return false;
+        }
         int o3 = Orientation.index(q0, q1, p0);
         int o4 = Orientation.index(q0, q1, p1);
+        if (o3 * o4 > 0) {
+            return false;
+        }
         if (o1 * o2 < 0 && o3 * o4 < 0) {
             return true;
         }

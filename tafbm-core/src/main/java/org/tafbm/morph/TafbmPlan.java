@@ -44,6 +44,12 @@ public final class TafbmPlan extends PairPlan {
     private final OneSidedHole[] oneSidedHoles;
     /** matchedHoles.length + oneSidedHoles.length, kept so that a hole-free plan's at(g) reads neither array. */
     private final int holeCount;
+    /**
+     * For a plan whose holes are all matched: per hole i, the pairs of sides that can meet while every ring is in
+     * its plan-time boxes ({@link RingPlan#meetingSides}): [i][0] with the shell, [i][1 + j] with hole j &lt; i;
+     * null otherwise (or where a plan has no boxes).
+     */
+    private final int[][][] meeting;
     /** Per hole (matched first, then one-sided): the point a shrunk stand-in is scaled about, or null (find one). */
     private final Coordinate[] holeCentres;
     private final double matchRadius;
@@ -64,6 +70,7 @@ public final class TafbmPlan extends PairPlan {
         this.matchedHoles = matchedHoles.toArray(new MatchedHole[0]);
         this.oneSidedHoles = oneSidedHoles.toArray(new OneSidedHole[0]);
         this.holeCount = this.matchedHoles.length + this.oneSidedHoles.length;
+        this.meeting = this.oneSidedHoles.length == 0 ? meetingSides(shell, this.matchedHoles) : null;
         // courtyards shut at their gate come last and are never shrunk about a fixed centre
         this.holeCentres = new Coordinate[this.matchedHoles.length + this.oneSidedHoles.length + closing.length
                 + opening.length];
@@ -85,6 +92,46 @@ public final class TafbmPlan extends PairPlan {
             Coordinate[][] cut = plan.atCut(g, spikes);
             return cut == null ? null : cut[0];
         }
+    }
+
+    /** {@link #meeting} of a shell and its matched holes (handed out reversed, clockwise), or null. */
+    private static int[][][] meetingSides(RingPlan shell, MatchedHole[] holes) {
+        if (holes.length == 0) {
+            return null;
+        }
+        int[][][] m = new int[holes.length][][];
+        for (int i = 0; i < holes.length; i++) {
+            m[i] = new int[1 + i][];
+            m[i][0] = RingPlan.meetingSides(holes[i].plan(), true, shell, false);
+            for (int j = 0; j < i; j++) {
+                m[i][1 + j] = RingPlan.meetingSides(holes[i].plan(), true, holes[j].plan(), true);
+            }
+            for (int[] pairs : m[i]) {
+                if (pairs == null) {
+                    return null;
+                }
+            }
+        }
+        return m;
+    }
+
+    /** The shell's plan (package tests: the rings and the pairs {@link #meeting} vouches for). */
+    RingPlan shellPlan() {
+        return shell;
+    }
+
+    /** The matched holes' plans, in the order of the result's holes. */
+    RingPlan[] holePlans() {
+        RingPlan[] p = new RingPlan[matchedHoles.length];
+        for (int i = 0; i < p.length; i++) {
+            p[i] = matchedHoles[i].plan();
+        }
+        return p;
+    }
+
+    /** {@link #meeting}: null unless every hole is matched and every plan has boxes. */
+    int[][][] meetingSides() {
+        return meeting;
     }
 
     /** The match radius r the shell's segmentation used (smaller than the option's when the shell was rematched). */
@@ -170,7 +217,8 @@ public final class TafbmPlan extends PairPlan {
         int[][] shut = shutAt(g);
         Coordinate[][] cut = shut == null ? null : shell.atCut(g, shut);
         Coordinate[] outer = shut == null ? shell.at(g) : cut == null ? null : cut[0];
-        if (outer == null || !shell.isSimple(outer, factory)) {
+        int shellState = outer == null ? RingPlan.NOT_SIMPLE : shell.simplicity(outer, factory);
+        if (shellState == RingPlan.NOT_SIMPLE) {
             return ValidityRepair.nearerEnd(a, b, g);
         }
         LinearRing shellRing = ring(outer);
@@ -183,7 +231,11 @@ public final class TafbmPlan extends PairPlan {
         for (int k = 0; k < courtyards; k++) {
             rings[matchedHoles.length + oneSidedHoles.length + k] = cut[k + 1];
         }
-        boolean broken = matchedHolesAt(g, rings);
+        int inBoxes = matchedHolesAt(g, rings);
+        boolean broken = inBoxes < 0;
+        // every ring as at(g) builds it and in its boxes: only the pairs of sides whose boxes meet can meet
+        int[][][] vouched = shut == null && shellState == RingPlan.IN_BOXES && inBoxes == matchedHoles.length
+                ? meeting : null;
         int vanished = 0;
         for (int j = 0; j < oneSidedHoles.length; j++) {
             rings[matchedHoles.length + j] = oneSidedHoles[j].at(g);
@@ -192,7 +244,7 @@ public final class TafbmPlan extends PairPlan {
             }
         }
         if (vanished == 0) {
-            return finish(shellRing, rings, holeCentres, broken, g);
+            return finish(shellRing, rings, holeCentres, broken, vouched, g);
         }
         // a one-sided courtyard shrunk below a nanometre-scale size this close to its end
         Coordinate[][] present = new Coordinate[holes - vanished][];
@@ -207,31 +259,37 @@ public final class TafbmPlan extends PairPlan {
         if (present.length == 0) {
             return MorphResult.ok(factory.createPolygon(shellRing), g);
         }
-        return finish(shellRing, present, centres, broken, g);
+        return finish(shellRing, present, centres, broken, null, g);
     }
 
     /**
      * Fills the first rings with the matched holes at g (closed, clockwise); where a hole's construction is not
-     * simple, the nearer end's hole stands in, and the repair shrinks it to fit. Returns whether one did.
+     * simple, the nearer end's hole stands in, and the repair shrinks it to fit. Returns −1 if one did, else how
+     * many holes are {@link RingPlan#IN_BOXES} as their plan's at(g) built them (not cut at a slot's spike).
      */
-    private boolean matchedHolesAt(double g, Coordinate[][] rings) {
+    private int matchedHolesAt(double g, Coordinate[][] rings) {
         boolean broken = false;
+        int inBoxes = 0;
         for (int i = 0; i < matchedHoles.length; i++) {
-            Coordinate[] c = matchedHoles[i].at(g);
-            if (c == null || !matchedHoles[i].plan().isSimple(c, factory)) {
+            MatchedHole h = matchedHoles[i];
+            Coordinate[] c = h.at(g);
+            int state = c == null ? RingPlan.NOT_SIMPLE : h.plan().simplicity(c, factory);
+            if (state == RingPlan.NOT_SIMPLE) {
                 broken = true;
-                rings[i] = copy(g >= 0.5 ? matchedHoles[i].ofA() : matchedHoles[i].ofB()); // results own their points
+                rings[i] = copy(g >= 0.5 ? h.ofA() : h.ofB()); // results own their points
             } else {
+                inBoxes += state == RingPlan.IN_BOXES && (h.spikes().length == 0 || g >= GATE) ? 1 : 0;
                 rings[i] = reversed(c);
             }
         }
-        return broken;
+        return broken ? -1 : inBoxes;
     }
 
     private MorphResult finish(LinearRing shellRing, Coordinate[][] rings, Coordinate[] centres, boolean broken,
-            double g) {
+            int[][][] vouched, double g) {
         // the shell passed shell.isSimple and, unless broken, every matched hole its plan's isSimple (same rule)
-        if (!broken && Validity.isValidPolygon(shellRing.getCoordinates(), rings, matchedHoles.length, factory)) {
+        if (!broken && Validity.isValidPolygon(shellRing.getCoordinates(), rings, matchedHoles.length, factory,
+                vouched)) {
             return MorphResult.ok(polygon(shellRing, rings), g);
         }
         return ValidityRepair.fitHoles(factory, shellRing, rings, centres, g);
