@@ -36,8 +36,14 @@ import org.tafbm.morph.TafbmPlan;
  *
  * <p>Every benchmark handles <em>one</em> footprint (or pair) per operation, cycling through the set, so each
  * score is the cost per footprint in ns and the set is walked as a renderer walks its features. The g of each
- * evaluation cycles through 0.05, 0.10, ..., 0.95 on its own counter (19 values: no count in the series is a
- * multiple of 19, so every footprint meets every g), which the JIT cannot fold.
+ * evaluation cycles through 0.05, 0.10, ..., 0.95 on its own counter (19 values; for a set whose size is a multiple
+ * of 19, such as the 532 plain pairs of {@link Kind}, the cycle shifts by one at each pass, so every footprint meets
+ * every g), which the JIT cannot fold.
+ *
+ * <p>What a set's size does: at(g) reads its plan's arrays (about 1.3 KB for a plain pair of ~18 sides), so the
+ * 1,000 plans of {@link #at} outgrow a 1 MB per-core L2 cache where the at most 574 of {@link #atKind} fit: the mix
+ * costs more per footprint than the kinds' weighted mean (a thread-CPU check: the same 1,000 evaluations 1.4 ×
+ * with 1,000 distinct plans than with 574 shared ones).
  *
  * <ul>
  *   <li>{@link #plan}: {@code new TafbmMorpher().plan(a, b)} of one pair.</li>
@@ -82,6 +88,11 @@ public class MorphBenchmark {
         final int nextItem(int n) {
             int i = item;
             item = i + 1 == n ? 0 : i + 1;
+            if (item == 0 && n % SWEEP.length == 0) {
+                // n a multiple of 19 (the 532 plain pairs of atKind): shift the g cycle once per pass, or each
+                // footprint would meet one g only
+                step = step + 1 == SWEEP.length ? 0 : step + 1;
+            }
             return i;
         }
 

@@ -23,8 +23,11 @@ import org.tafbm.testdata.NlsPairs;
  * its parts on the NLS pairs tiled as MorphBenchmark tiles them (copy k of the 574 translated to grid cell k), each
  * part run on its own over every footprint, footprint i at g = 0.05 (1 + i mod 19). Parts: the shell's
  * {@link RingPlan#at}, its {@link RingPlan#isSimple} on the rings made beforehand, the polygon around such a ring,
- * and for scale MorphBenchmark's copyFloor (a's coordinates into a new polygon). {@code -Dsplit.plain=true} keeps
- * only the plain pairs (no hole on either side, no gate, no slot). Run with the test classpath:
+ * and for scale MorphBenchmark's copyFloor (a's coordinates into a new polygon), and "at, 574 plans shared": the
+ * same evaluations as "at" (same pair, same g) on the plans of copy 0 only, so that the two differ only in how many
+ * bytes of plans they read (1,000 tiled plans outgrow a 1 MB L2 cache where 574 fit: the reason the 1,000-pair
+ * mix of MorphBenchmark.at costs more than the topology kinds' weighted mean). {@code -Dsplit.plain=true} keeps
+ * only the plain pairs (no hole on either side, no gate, no slot), and then no shared part. Run with the test classpath:
  * {@code java -cp ... org.tafbm.morph.AtSplit [pairs [rounds]]}; the median and least of the second half of the
  * rounds are printed.
  */
@@ -68,6 +71,7 @@ public final class AtSplit {
         int columns = (int) Math.ceil(Math.sqrt(copies));
         TafbmMorpher morpher = new TafbmMorpher();
         List<TafbmPlan> plans = new ArrayList<>();
+        List<TafbmPlan> shared = new ArrayList<>();
         List<Polygon> as = new ArrayList<>();
         for (int k = 0; k < count; k++) {
             int copy = k / base.size();
@@ -85,6 +89,7 @@ public final class AtSplit {
                     + plan.openingGates() + plan.closedSlots() == 0;
             if (!plainOnly || plain) {
                 plans.add(plan);
+                shared.add(copy == 0 ? plan : shared.get(k % base.size()));
                 as.add(a);
             }
         }
@@ -107,6 +112,10 @@ public final class AtSplit {
         Object[] sink = new Object[1];
         Map<String, IntConsumer> steps = new LinkedHashMap<>();
         steps.put("at", i -> sink[0] = ps[i].at(g[i]));
+        if (!plainOnly) {
+            TafbmPlan[] sp = shared.toArray(new TafbmPlan[0]);
+            steps.put("at, 574 plans shared", i -> sink[0] = sp[i].at(g[i]));
+        }
         steps.put("copyFloor", i -> sink[0] = copy(detailed[i]));
         steps.put("shell RingPlan.at", i -> sink[0] = shells[i].at(g[i]));
         steps.put("shell isSimple", i -> sink[0] = rings[i] != null && shells[i].isSimple(rings[i], factories[i]));
