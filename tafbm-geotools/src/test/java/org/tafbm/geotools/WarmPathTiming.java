@@ -41,6 +41,7 @@ import org.tafbm.morph.TafbmOptions;
  *   <li>morph: FeatureMorpher's per-feature work alone over features read beforehand;</li>
  *   <li>key: the cache key and lookup alone (PlanKey, BoundedCache.getIfPresent) over those features;</li>
  *   <li>hash: the key's hash alone;</li>
+ *   <li>touch: every x and y of a and b read once, the least a full comparison with a stored key costs;</li>
  *   <li>eval: MorphPlan.evaluate alone, the same plans in the same order;</li>
  *   <li>build: the output feature built as MorphingIterator builds it, over those features;</li>
  *   <li>with {@code -Dwarmpath.map=true}, the whole map (the bundled NLS map as the FULL JOIN view, as
@@ -117,6 +118,7 @@ public final class WarmPathTiming {
         variants.put("morph", x::morphOnly);
         variants.put("key", x::keyOnly);
         variants.put("hash", x::hashOnly);
+        variants.put("touch", x::touchOnly);
         variants.put("eval", x::evalOnly);
         variants.put("build", x::buildOnly);
         if (Boolean.getBoolean("warmpath.map")) {
@@ -236,6 +238,30 @@ public final class WarmPathTiming {
                 n += new PlanKey(a[i], b[i], context).hashCode();
             }
             return n;
+        }
+
+        /** Reads every x and y of a and b once: the least a full comparison of both with a stored key costs. */
+        long touchOnly() {
+            long n = 0;
+            for (int i = 0; i < FEATURES; i++) {
+                n += touch(a[i]) + touch(b[i]);
+            }
+            return n;
+        }
+
+        private static long touch(Geometry g) {
+            double s = 0;
+            for (int k = 0; k < g.getNumGeometries(); k++) {
+                org.locationtech.jts.geom.Polygon p = (org.locationtech.jts.geom.Polygon) g.getGeometryN(k);
+                for (int r = -1; r < p.getNumInteriorRing(); r++) {
+                    org.locationtech.jts.geom.CoordinateSequence q =
+                            (r < 0 ? p.getExteriorRing() : p.getInteriorRingN(r)).getCoordinateSequence();
+                    for (int i = 0; i < q.size(); i++) {
+                        s += q.getX(i) + q.getY(i);
+                    }
+                }
+            }
+            return Double.doubleToLongBits(s) & 1;
         }
 
         long evalOnly() {

@@ -21,8 +21,8 @@ import org.locationtech.jts.geom.impl.PackedCoordinateSequenceFactory;
  * feature id, so an edited building never reuses the plan of its old shape, and two layers holding the same pair
  * share it.
  *
- * <p>The hash is a cheap polynomial over the structure, each ring's size and the bits of a few of its
- * coordinates (four at most, evenly spaced), computed once; {@link #equals} then compares
+ * <p>The hash is a cheap polynomial over the structure, each ring's size and the bits of its first two
+ * coordinates, computed once; {@link #equals} then compares
  * both geometries in full (the same class at every level, the same number of parts, rings and coordinates, and
  * every x and y bit for bit, as {@link Double#doubleToLongBits} gives them, so -0.0 differs from 0.0 and NaN
  * equals NaN), so a hash collision never hands out another building's plan. z and m are not part of the key:
@@ -40,8 +40,8 @@ import org.locationtech.jts.geom.impl.PackedCoordinateSequenceFactory;
  */
 public final class PlanKey {
     private static final GeometryFactory PACKED = new GeometryFactory(PackedCoordinateSequenceFactory.DOUBLE_FACTORY);
-    /** The most vertices of a ring that enter the hash. */
-    private static final int HASHED_VERTICES = 4;
+    /** The vertices of a ring that enter the hash, from its first on. */
+    private static final int HASHED_VERTICES = 2;
 
     /** Structure codes of a flat stored key: the geometry's class, exactly. */
     private static final int POLYGON = 1;
@@ -212,17 +212,19 @@ public final class PlanKey {
     }
 
     /**
-     * The ring's size and at most {@value #HASHED_VERTICES} of its vertices, evenly spaced: enough to tell
-     * buildings apart (two footprints rarely share a vertex, let alone four), and a constant cost per ring.
-     * Footprints that differ only in other vertices (an edited building and its old shape) share the hash,
-     * and {@link #equals} tells them apart.
+     * The ring's size and its first {@value #HASHED_VERTICES} vertices: enough to tell buildings apart (two
+     * footprints rarely share a vertex, let alone two consecutive ones and every ring size of both a and b), and
+     * a constant cost per ring. The first ones, not ones spread over the ring: a warm lookup is bound by memory
+     * reads, and vertices next to each other are next to each other in memory, where {@link #equals} then reads
+     * on (evenly spaced vertices cost a cache miss each: 0.99 µs of a 2.6 µs lookup on the benchmark's layer,
+     * against 0.66 µs for reading every vertex in order). Footprints that differ only in other vertices (an
+     * edited building and its old shape) share the hash, and {@link #equals} tells them apart.
      */
     private static int hash(CoordinateSequence s) {
         int n = s.size();
         int h = n;
         int k = Math.min(n, HASHED_VERTICES);
-        for (int j = 0; j < k; j++) {
-            int i = j * n / k;
+        for (int i = 0; i < k; i++) {
             h = 31 * (31 * h + Double.hashCode(s.getX(i))) + Double.hashCode(s.getY(i));
         }
         return h;

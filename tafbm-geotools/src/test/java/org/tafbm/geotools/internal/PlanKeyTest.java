@@ -77,7 +77,7 @@ class PlanKeyTest {
 
     @Test
     void footprintsDifferingOnlyInAVertexTheHashSkipsAreDifferentKeys() {
-        // A has 7 coordinates; the hash reads 4 of them (0, 1, 3, 5): move vertex 2 by 0.5 m
+        // A has 7 coordinates; the hash reads 2 of them (0, 1): move vertex 2 by 0.5 m
         Coordinate[] c = A.getCoordinates();
         c[2] = new Coordinate(c[2].x, c[2].y - 0.5);
         Polygon moved = GF.createPolygon(c);
