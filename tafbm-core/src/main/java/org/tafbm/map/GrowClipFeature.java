@@ -1,10 +1,14 @@
 package org.tafbm.map;
 
 import java.util.Optional;
+import java.util.concurrent.atomic.AtomicLong;
+import org.locationtech.jts.algorithm.RobustLineIntersector;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.GeometryComponentFilter;
 import org.locationtech.jts.geom.GeometryFactory;
 import org.locationtech.jts.geom.util.PolygonExtracter;
+import org.locationtech.jts.noding.IntersectionAdder;
+import org.locationtech.jts.noding.MCIndexNoder;
 import org.locationtech.jts.operation.buffer.BufferOp;
 import org.locationtech.jts.operation.buffer.BufferParameters;
 import org.locationtech.jts.operation.overlayng.OverlayNG;
@@ -48,6 +52,27 @@ import org.locationtech.jts.operation.valid.IsValidOp;
  * the {@value #SAMPLES} + 1 samples of each parameter. Where nothing is gained (B ⊆ U) or nothing lost (U ⊆ B),
  * that side's radius is the same for every g in (0, 1): its buffer and overlay are made once at plan time and
  * reused for that radius only (the result is the same to the bit; 4 of the 66 groups of the bundled map).
+ *
+ * <p><b>Checked fast intersections.</b> An evaluation's two intersections are first computed as OverlayNGRobust's
+ * first attempt computes them, OverlayNG in floating precision with an {@code MCIndexNoder} and an
+ * {@code IntersectionAdder}, but without the {@code ValidatingNoder} around it (JTS 1.20
+ * {@code EdgeNodingBuilder.createFloatingPrecisionNoder}; the validator only checks the noded substrings and
+ * throws if two still cross, it does not change them). Where the validated noding would have passed, the result
+ * is therefore the same to the bit. Where it would have failed (OverlayNGRobust then snaps, which changes the
+ * result), an unvalidated noding can be wrong without an exception, so each fast result is checked against what
+ * the plan knows, and replaced by OverlayNGRobust's result when it throws or fails the check
+ * ({@link #robustRetries()} counts them): B ∩ mitreBuffer(U, r) must have an area between the plan-time samples
+ * of the area curve that bracket r (the area only grows with r, as the buffers nest), within
+ * {@value #AREA_TOLERANCE} of area(U) + area(B); likewise U ∩ mitreBuffer(B, s) between the samples bracketing
+ * s. That catches a dropped or doubled face larger than the bracket's spread, not a sliver; so the check does
+ * not bound the result tightly, and on the bundled map the results are the robust ones to the bit at every g
+ * tested (MapPlanDigest, GrowClipExactnessTest), with retries only at the ends (t = 1), where the noding
+ * fails. The union stays OverlayNGRobust's: grown and kept share boundary along U ∩ B, computed by two
+ * overlays to slightly different bits, and there floating noding does fail: at t = 1 (g = 1e-20) the
+ * unvalidated union of 6 of the bundled map's 66 groups is valid but not the robust one, 2 by 15.5 and 29.3 m²,
+ * 4 by 1e-9 to 2e-8 m² of symmetric difference at areas equal to 1.2e-8 m², which no area check could tell.
+ * With the fast intersections an evaluation takes 0.71 of the time of the robust one on the bundled map's
+ * groups (thread CPU, both in one JVM).
  */
 final class GrowClipFeature implements FeaturePlan {
     /** Mitre limit of both buffers: above √2 so that a right angle keeps its corner (Peng &amp; Touya use 1.5). */
@@ -57,6 +82,14 @@ final class GrowClipFeature implements FeaturePlan {
 
     /** Samples of r and s at plan time, for the even-area parametrisation. */
     static final int SAMPLES = 16;
+    /**
+     * The slack of the fast intersections' area checks, relative to area(U) + area(B): overlays' areas agree to
+     * far less (area(A) = area(grown) + area(kept) − area(U ∩ B), exact in the plane, holds to 1.6e-11 of it on
+     * the bundled map's 66 groups at g = 0.01, ..., 0.99).
+     */
+    static final double AREA_TOLERANCE = 1e-9;
+    /** Fast intersections that threw or failed their check, recomputed robustly (all plans, since loaded). */
+    private static final AtomicLong ROBUST_RETRIES = new AtomicLong();
 
     private final MapRelation relation;
     private final Geometry union;
@@ -65,6 +98,10 @@ final class GrowClipFeature implements FeaturePlan {
     private final double closing;
     private final double[] gained;
     private final double[] lost;
+    /** area(U ∩ B) and area(U) as the plan's robust overlays give them, and the checks' slack in m². */
+    private final double common;
+    private final double unionArea;
+    private final double slack;
     /** B ∩ mitreBuffer(U, r) made at plan time where every g in (0, 1) gives one r (nothing gained), else null. */
     private final Fixed grownFixed;
     /** U ∩ mitreBuffer(B, s) made at plan time where every g in (0, 1) gives one s (nothing lost), else null. */
@@ -80,13 +117,15 @@ final class GrowClipFeature implements FeaturePlan {
         this.closing = DirectedHausdorff.upperBound(union, block);
         this.gained = new double[SAMPLES + 1];
         this.lost = new double[SAMPLES + 1];
-        double common = inside(0).getArea();
+        this.common = inside(0).getArea();
+        this.unionArea = union.getArea();
+        this.slack = AREA_TOLERANCE * (unionArea + block.getArea());
         for (int i = 0; i <= SAMPLES; i++) {
             double f = i / (double) SAMPLES;
             // gained[i]: the area of B ∖ U joined once r has risen to f·h(B, U)
             gained[i] = i == 0 ? 0 : inside(f * growth).getArea() - common;
             // lost[i]: the area of U gone once s has fallen to (1 − f)·h(U, B)
-            lost[i] = union.getArea() - outside((1 - f) * closing).getArea();
+            lost[i] = unionArea - outside((1 - f) * closing).getArea();
         }
         monotone(gained);
         monotone(lost);
@@ -129,6 +168,68 @@ final class GrowClipFeature implements FeaturePlan {
     /** U ∩ mitreBuffer(B, s): the plan-time overlay if it was made for this very s, else a new one. */
     Geometry kept(double s) {
         return keptFixed != null && keptFixed.isAt(s) ? keptFixed.shape() : outside(s);
+    }
+
+    /**
+     * {@link #grown} at r = f · h(B, U) for an evaluation: the plan-time overlay, or the fast one if its area lies
+     * in the bracket of the samples around f, else the robust one (see the class doc).
+     */
+    private Geometry grownAt(double f, double r) {
+        if (grownFixed != null && grownFixed.isAt(r)) {
+            return grownFixed.shape();
+        }
+        Geometry buffer = BufferOp.bufferOp(union, r, MITRE);
+        Geometry fast = fast(block, buffer, OverlayNG.INTERSECTION);
+        int i = below(f);
+        if (fast != null && within(fast.getArea(), common + gained[i], common + gained[Math.min(i + 1, SAMPLES)])) {
+            return fast;
+        }
+        ROBUST_RETRIES.incrementAndGet();
+        return OverlayNGRobust.overlay(block, buffer, OverlayNG.INTERSECTION);
+    }
+
+    /** {@link #kept} at s = (1 − f) · h(U, B) for an evaluation, checked as {@link #grownAt}. */
+    private Geometry keptAt(double f, double s) {
+        if (keptFixed != null && keptFixed.isAt(s)) {
+            return keptFixed.shape();
+        }
+        Geometry buffer = BufferOp.bufferOp(block, s, MITRE);
+        Geometry fast = fast(union, buffer, OverlayNG.INTERSECTION);
+        int i = below(f);
+        if (fast != null && within(fast.getArea(), unionArea - lost[Math.min(i + 1, SAMPLES)], unionArea - lost[i])) {
+            return fast;
+        }
+        ROBUST_RETRIES.incrementAndGet();
+        return OverlayNGRobust.overlay(union, buffer, OverlayNG.INTERSECTION);
+    }
+
+    /** The sample at or below fraction f of the parameter's range. */
+    private static int below(double f) {
+        return Math.max(0, Math.min(SAMPLES, (int) Math.floor(f * SAMPLES)));
+    }
+
+    private boolean within(double area, double low, double high) {
+        return area >= low - slack && area <= high + slack;
+    }
+
+    /**
+     * OverlayNG as OverlayNGRobust tries it first (the factory's floating precision model; EdgeNodingBuilder's
+     * floating noder: MCIndexNoder, IntersectionAdder, RobustLineIntersector), without the noding validation;
+     * null if it throws. A new noder per call: noders hold state.
+     */
+    private static Geometry fast(Geometry a, Geometry b, int op) {
+        try {
+            MCIndexNoder noder = new MCIndexNoder();
+            noder.setSegmentIntersector(new IntersectionAdder(new RobustLineIntersector()));
+            return OverlayNG.overlay(a, b, op, a.getFactory().getPrecisionModel(), noder);
+        } catch (RuntimeException e) {
+            return null; // a noding or topology failure: the robust overlay decides
+        }
+    }
+
+    /** How many fast intersections threw or failed their check and were recomputed robustly (all plans; tests). */
+    static long robustRetries() {
+        return ROBUST_RETRIES.get();
     }
 
     /** Sampled areas can dip by rounding: make them non-decreasing so the inverse is defined. */
@@ -209,8 +310,12 @@ final class GrowClipFeature implements FeaturePlan {
             return Optional.of(new MorphedFeature(relation, g, block.copy(), status));
         }
         double t = 1 - g;
-        Geometry grown = grown(growRadius(t));
-        Geometry kept = kept(closeRadius(t));
+        double fg = inverse(gained, t); // growRadius(t) and closeRadius(t), with the fractions for the checks
+        double fk = inverse(lost, t);
+        Geometry grown = grownAt(fg, fg * growth);
+        Geometry kept = keptAt(fk, (1 - fk) * closing);
+        // the union stays OverlayNGRobust's: grown and kept share boundary along U ∩ B, computed by two overlays
+        // to slightly different bits, the near-coincident edges on which floating noding fails (see the class doc)
         Geometry a = polygonal(OverlayNGRobust.overlay(grown, kept, OverlayNG.UNION));
         if (a.isEmpty() || !IsValidOp.isValid(a)) {
             Geometry nearer = g >= 0.5 ? union : block;

@@ -19,7 +19,8 @@ import org.tafbm.testdata.NlsMap;
  * GrowClipFeature's plan-time overlays change nothing: on every grow-and-clip feature of the bundled NLS map
  * (its 66 n:1 groups; no 1:1 pair falls back to grow and clip there), evaluate(g) is, to the bit, the formula
  * (B ∩ mitreBuffer(U, r(t))) ∪ (U ∩ mitreBuffer(B, s(t))) computed from scratch, at g = 0.05, …, 0.95 and at g
- * so close to 0 that t = 1 − g rounds to 1 (where a flat area curve gives another radius than inside (0, 1)).
+ * so close to 0 that t = 1 − g rounds to 1 (where a flat area curve gives another radius than inside (0, 1)),
+ * though evaluate computes its overlays without OverlayNGRobust's noding validation (checked instead).
  */
 class GrowClipExactnessTest {
     private static final double[] GS = gs();
@@ -73,10 +74,18 @@ class GrowClipExactnessTest {
 
     @Test
     void everyEvaluationIsTheFormulaFromScratch() {
+        // the evaluations' intersections are fast ones checked against the plan (GrowClipFeature's class doc):
+        // inside the sweep every check passes, so the robust overlay is not needed there; at the ends, where
+        // noding fails, it is; either way the result is the robust formula's to the bit
+        long interiorRetries = 0;
         int compared = 0;
         for (GrowClipFeature f : features) {
             for (double g : GS) {
+                long before = GrowClipFeature.robustRetries();
                 Optional<MorphedFeature> m = f.evaluate(g);
+                if (g >= 0.05 && g <= 0.95) {
+                    interiorRetries += GrowClipFeature.robustRetries() - before;
+                }
                 assertThat(m).isPresent();
                 MorphedFeature expected = fromScratch(f, g);
                 String what = f.relation().detailedKey() + " at g = " + g;
@@ -87,6 +96,7 @@ class GrowClipExactnessTest {
             }
         }
         assertThat(compared).isEqualTo(66 * GS.length);
+        assertThat(interiorRetries).isZero();
     }
 
     /** The evaluation as it was before the plan-time overlays: two buffers and three overlays every time. */
