@@ -592,16 +592,23 @@ final class SlotSpike {
          * length and direction do not depend on which way along it they are asked, hypot ignoring signs).
          */
         private double[] wallBeside(int from, int step, double jog) {
+            // the neighbours by a wrap instead of ((i + step) % n + n) % n: the same index, no integer division
             int i = from;
             for (int s = 0; s < JOGS; s++) {
-                int j = ((i + step) % n + n) % n;
+                int j = step(i, step);
                 if (sideLength[step < 0 ? j : i] >= jog) {
                     break;
                 }
                 i = j;
             }
-            int j = ((i + step) % n + n) % n;
+            int j = step(i, step);
             return step < 0 ? sideDirection[j] : sideDirection[i];
+        }
+
+        /** The vertex after i (step 1) or before it (step −1) on a's ring, i in [0, n). */
+        private int step(int i, int step) {
+            int j = i + step;
+            return j < 0 ? j + n : j >= n ? j - n : j;
         }
 
         /** Per corner of b, whether it lies off a's ring (as {@link #mouthCorner} asks). */
@@ -651,8 +658,9 @@ final class SlotSpike {
                     int i = (last - 1 + n) % n; // the run's last side, from i to last
                     Coordinate c = mid(a[i], a[last]);
                     for (int j = 0; j < corners.length; j++) {
-                        if (c.distance(b[corners[j]]) > deepest[j]) {
-                            deepest[j] = c.distance(b[corners[j]]);
+                        double d = c.distance(b[corners[j]]); // once: the same value both times
+                        if (d > deepest[j]) {
+                            deepest[j] = d;
                             end[j] = i;
                         }
                     }
@@ -732,13 +740,16 @@ final class SlotSpike {
         private int deepestSide(int first, int count, Coordinate p) {
             int end = -1;
             double deepest = -1;
+            int i = first;
             for (int s = 0; s + 1 < count; s++) {
-                int i = (first + s) % n;
-                Coordinate c = new Coordinate((a[i].x + a[(i + 1) % n].x) / 2, (a[i].y + a[(i + 1) % n].y) / 2);
-                if (c.distance(p) > deepest) {
-                    deepest = c.distance(p);
+                int i1 = step(i, 1);
+                // the middle's distance once (Coordinate.distance is Math.hypot of these differences: javap, jts-core 1.20.0)
+                double d = Math.hypot((a[i].x + a[i1].x) / 2 - p.x, (a[i].y + a[i1].y) / 2 - p.y);
+                if (d > deepest) {
+                    deepest = d;
                     end = i;
                 }
+                i = i1;
             }
             return end;
         }
@@ -959,9 +970,10 @@ final class SlotSpike {
             double cosLoose = Math.cos(Math.toRadians(LOOSE));
             for (int k = 0; k < n; k++) {
                 double chain = 0;
+                int k2 = k; // (k + m) % n, stepped on: no integer division per m
                 for (int m = 1; m <= RAGGED && m < n / 2; m++) {
-                    int k2 = (k + m) % n;
-                    int prev = (k2 - 1 + n) % n;
+                    int prev = k2;
+                    k2 = step(k2, 1);
                     if (!offB[prev] || !offB[k2]) {
                         break; // (a part's search stops, too, at the first vertex outside the part's envelope)
                     }
