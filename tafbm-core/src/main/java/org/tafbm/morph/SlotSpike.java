@@ -503,8 +503,11 @@ final class SlotSpike {
             sideLength = new double[n];
             sideDirection = new double[n][];
             for (int i = 0; i < n; i++) {
-                sideLength[i] = a[i].distance(a[(i + 1) % n]);
-                sideDirection[i] = unit(a[i], a[(i + 1) % n]);
+                Coordinate e = a[(i + 1) % n];
+                sideLength[i] = a[i].distance(e);
+                // unit(a[i], e) from that length: its hypot of the negated differences is the same value (hypot
+                // takes absolute values first), the quotients the same
+                sideDirection[i] = new double[] {(e.x - a[i].x) / sideLength[i], (e.y - a[i].y) / sideLength[i]};
             }
             offB = new boolean[n];
             for (int i = 0; i < n; i++) {
@@ -1372,9 +1375,12 @@ final class SlotSpike {
         for (int s = 0; s < n / 2; s++) {
             int j = ((i + step) % n + n) % n;
             double along = (a[j].x - t.x) * u[0] + (a[j].y - t.y) * u[1];
-            double[] d = unit(a[i], a[j]);
-            boolean wall = d[0] * u[0] + d[1] * u[1] >= cos;
-            if (!wall && a[i].distance(a[j]) >= jog) {
+            // unit(a[i], a[j]) and a[i].distance(a[j]) from one hypot: the same value (of the negated differences)
+            double dx = a[j].x - a[i].x;
+            double dy = a[j].y - a[i].y;
+            double l = Math.hypot(dx, dy);
+            boolean wall = dx / l * u[0] + dy / l * u[1] >= cos;
+            if (!wall && l >= jog) {
                 return s == 0 ? -1 : i; // the wall turns away at i
             }
             if (along >= mouth) {
