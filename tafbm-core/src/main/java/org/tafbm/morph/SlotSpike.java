@@ -608,6 +608,53 @@ final class SlotSpike {
             return step < 0 ? sideDirection[j] : sideDirection[i];
         }
 
+        /**
+         * Whether the ragged chain from k to k2 (of that length) surely fails the first tests below (its length
+         * above 2.5 × its span, or its walls not opposite within 2 × {@value #LOOSE}°), decided without the span's
+         * hypot: √(dx² + dy²) and hypot are both within a few ulps of the true span (away from under- and
+         * overflow), so the span lies within ±1e-9 of √ and every comparison decided with that margin is decided
+         * as the span decides it; the walls beside then are the same sides wallBeside finds. A prefilter: false
+         * where not sure, and the tests are made again as before.
+         */
+        private boolean surelyNot(int k, int k2, double chain) {
+            double dx = a[k2].x - a[k].x;
+            double dy = a[k2].y - a[k].y;
+            double approx = Math.sqrt(dx * dx + dy * dy);
+            if (!(approx > 1e-100 && approx < 1e100)) {
+                return false;
+            }
+            double lo = approx * (1 - 1e-9);
+            double hi = approx * (1 + 1e-9);
+            if (chain > 2.5 * hi) {
+                return true;
+            }
+            if (!(chain <= 2.5 * lo)) {
+                return false;
+            }
+            double[] in = sureWallBeside(k, -1, lo / 4, hi / 4);
+            double[] out = sureWallBeside(k2, 1, lo / 4, hi / 4);
+            return in != null && out != null
+                    && in[0] * -out[0] + in[1] * -out[1] < Math.cos(Math.toRadians(2 * LOOSE));
+        }
+
+        /** {@link #wallBeside} for a jog between lo and hi, or null when a side's length lies between them. */
+        private double[] sureWallBeside(int from, int step, double lo, double hi) {
+            int i = from;
+            for (int s = 0; s < JOGS; s++) {
+                int j = step(i, step);
+                double l = sideLength[step < 0 ? j : i];
+                if (l >= hi) {
+                    break;
+                }
+                if (!(l < lo)) {
+                    return null;
+                }
+                i = j;
+            }
+            int j = step(i, step);
+            return step < 0 ? sideDirection[j] : sideDirection[i];
+        }
+
         /** The vertex after i (step 1) or before it (step −1) on a's ring, i in [0, n). */
         private int step(int i, int step) {
             int j = i + step;
@@ -719,7 +766,7 @@ final class SlotSpike {
                 boolean near = false;
                 for (int k = 0; k < n && !near; k++) {
                     near = k != i && (k + 1) % n != i && !far(a[i], a[k], a[(k + 1) % n], DEEP * tol)
-                            && Distance.pointToSegment(a[i], a[k], a[(k + 1) % n]) <= DEEP * tol;
+                            && nearSide(a[i], a[k], a[(k + 1) % n], DEEP * tol, true); // pointToSegment <=
                 }
                 crowded[i] = (byte) (near ? 1 : 2);
             }
@@ -746,7 +793,8 @@ final class SlotSpike {
             int i = first;
             for (int s = 0; s + 1 < count; s++) {
                 int i1 = step(i, 1);
-                // the middle's distance once (Coordinate.distance is Math.hypot of these differences: javap, jts-core 1.20.0)
+                // the middle's distance once (Coordinate.distance is Math.hypot of these differences: javap,
+                // jts-core 1.20.0)
                 double d = Math.hypot((a[i].x + a[i1].x) / 2 - p.x, (a[i].y + a[i1].y) / 2 - p.y);
                 if (d > deepest) {
                     deepest = d;
@@ -981,8 +1029,14 @@ final class SlotSpike {
                         break; // (a part's search stops, too, at the first vertex outside the part's envelope)
                     }
                     chain += sideLength[prev];
+                    if (m < 2) {
+                        continue; // before the span is measured: one side is no chain
+                    }
+                    if (surelyNot(k, k2, chain)) {
+                        continue;
+                    }
                     double span = a[k].distance(a[k2]);
-                    if (m < 2 || chain > 2.5 * span) {
+                    if (chain > 2.5 * span) {
                         continue;
                     }
                     double[] in = wallBeside(k, -1, span / 4);
@@ -1059,15 +1113,43 @@ final class SlotSpike {
     /** Whether a side of the closed ring lies nearer q than d (or as near, when inclusive): Distance.pointToSegment. */
     private static boolean nearRing(Coordinate[] ring, Coordinate q, double d, boolean inclusive) {
         for (int j = 0; j + 1 < ring.length; j++) {
-            if (far(q, ring[j], ring[j + 1], d)) {
-                continue;
-            }
-            double s = Distance.pointToSegment(q, ring[j], ring[j + 1]);
-            if (s < d || inclusive && s == d) {
+            if (!far(q, ring[j], ring[j + 1], d) && nearSide(q, ring[j], ring[j + 1], d, inclusive)) {
                 return true;
             }
         }
         return false;
+    }
+
+    /** Slack on a squared distance compared to d², far above the few ulps by which it and hypot² differ. */
+    private static final double SQUARED_SLACK = 1e-9;
+
+    /**
+     * Whether {@code Distance.pointToSegment(q, s, e)} is below d (or equal to it, when inclusive), without its
+     * hypot where that is sure. JTS 1.20's pointToSegment (javap) gives q.distance(s) for s = e, else with r the
+     * projection's parameter (computed below by the same expression) q.distance(s) for r &lt;= 0, q.distance(e) for
+     * r &gt;= 1, else |…| × √len2 (asked as is). Coordinate.distance is Math.hypot(dx, dy), within 1 ulp of the
+     * true length, and dx² + dy² within 2 ulps of its square (away from under- and overflow: d² in range makes
+     * those sure too), so where the squared distance lies more than {@link #SQUARED_SLACK} off d² it says how
+     * hypot compares to d; else pointToSegment is asked.
+     */
+    private static boolean nearSide(Coordinate q, Coordinate s, Coordinate e, double d, boolean inclusive) {
+        double dd = d * d;
+        if (!(s.x == e.x && s.y == e.y) && dd > 1e-280 && dd < 1e280) {
+            double len2 = (e.x - s.x) * (e.x - s.x) + (e.y - s.y) * (e.y - s.y);
+            double r = ((q.x - s.x) * (e.x - s.x) + (q.y - s.y) * (e.y - s.y)) / len2;
+            Coordinate c = r <= 0.0 ? s : r >= 1.0 ? e : null;
+            if (c != null) {
+                double d2 = (q.x - c.x) * (q.x - c.x) + (q.y - c.y) * (q.y - c.y);
+                if (d2 > dd * (1 + SQUARED_SLACK)) {
+                    return false;
+                }
+                if (d2 < dd * (1 - SQUARED_SLACK)) {
+                    return true;
+                }
+            }
+        }
+        double t = Distance.pointToSegment(q, s, e);
+        return t < d || inclusive && t == d;
     }
 
     /** The least Distance.pointToSegment from q to a side of the closed ring (what IndexedFacetDistance gives). */
