@@ -228,7 +228,7 @@ final class SlotSpike {
                     px = s.x + r * dx;
                     py = s.y + r * dy;
                 } else {
-                    boolean toStart = Math.hypot(s.x - c.x, s.y - c.y) < Math.hypot(e.x - c.x, e.y - c.y);
+                    boolean toStart = closerToStart(c, s, e);
                     px = toStart ? s.x : e.x;
                     py = toStart ? s.y : e.y;
                 }
@@ -242,6 +242,26 @@ final class SlotSpike {
             most = Math.max(most, Math.hypot(bx, by));
         }
         return most;
+    }
+
+    /**
+     * {@code Math.hypot(s.x - c.x, s.y - c.y) < Math.hypot(e.x - c.x, e.y - c.y)}, from the squared distances where
+     * they differ by more than {@link #SQUARED_SLACK}: each hypot lies within 1 ulp of its true length and each
+     * squared sum within 2 ulps of its square (in range, away from under- and overflow), so then the hypots compare
+     * as the squares do; else the hypots are compared.
+     */
+    private static boolean closerToStart(Coordinate c, Coordinate s, Coordinate e) {
+        double ds = (s.x - c.x) * (s.x - c.x) + (s.y - c.y) * (s.y - c.y);
+        double de = (e.x - c.x) * (e.x - c.x) + (e.y - c.y) * (e.y - c.y);
+        if (ds > 1e-250 && de > 1e-250 && ds < 1e250 && de < 1e250) {
+            if (ds < de * (1 - SQUARED_SLACK)) {
+                return true;
+            }
+            if (ds > de * (1 + SQUARED_SLACK)) {
+                return false;
+            }
+        }
+        return Math.hypot(s.x - c.x, s.y - c.y) < Math.hypot(e.x - c.x, e.y - c.y);
     }
 
     /**
