@@ -296,7 +296,8 @@ final class SlotSpike {
         if (r > 0 && r < 1) {
             return Math.hypot(s.x + r * dx - c.x, s.y + r * dy - c.y);
         }
-        return Math.min(Math.hypot(s.x - c.x, s.y - c.y), Math.hypot(e.x - c.x, e.y - c.y));
+        // the lesser of the two ends' hypots: the one closerToStart names (equal hypots: either is the value)
+        return closerToStart(c, s, e) ? Math.hypot(s.x - c.x, s.y - c.y) : Math.hypot(e.x - c.x, e.y - c.y);
     }
 
     /** One slot: where its spike leaves b's side {@code side} (P), its tip T, and a's vertices it is matched to. */
@@ -1176,9 +1177,27 @@ final class SlotSpike {
     private static double distanceToSides(Coordinate[] ring, Coordinate q) {
         double least = Double.POSITIVE_INFINITY;
         for (int j = 0; j + 1 < ring.length; j++) {
-            least = Math.min(least, Distance.pointToSegment(q, ring[j], ring[j + 1]));
+            if (!surelyFarther(q, ring[j], ring[j + 1], least)) {
+                least = Math.min(least, Distance.pointToSegment(q, ring[j], ring[j + 1]));
+            }
         }
         return least;
+    }
+
+    /**
+     * Whether {@code Distance.pointToSegment(q, s, e)} surely exceeds d (then the least is not changed by it): where
+     * JTS 1.20 takes an end's hypot ({@link #nearSide}: the same r), its squared distance more than
+     * {@link #SQUARED_SLACK} above d²; false where not sure.
+     */
+    private static boolean surelyFarther(Coordinate q, Coordinate s, Coordinate e, double d) {
+        double dd = d * d;
+        if (s.x == e.x && s.y == e.y || !(dd > 1e-280 && dd < 1e280)) {
+            return false;
+        }
+        double len2 = (e.x - s.x) * (e.x - s.x) + (e.y - s.y) * (e.y - s.y);
+        double r = ((q.x - s.x) * (e.x - s.x) + (q.y - s.y) * (e.y - s.y)) / len2;
+        Coordinate c = r <= 0.0 ? s : r >= 1.0 ? e : null;
+        return c != null && (q.x - c.x) * (q.x - c.x) + (q.y - c.y) * (q.y - c.y) > dd * (1 + SQUARED_SLACK);
     }
 
     /**
