@@ -278,6 +278,50 @@ final class SlotSpike {
 
     private static double localDistance(Coordinate[] p, Coordinate[] q) {
         int last = q.length - 2; // side j runs from q[j] to q[j + 1]; side last closes the ring
+        // each vertex's squared distance first (segmentSquared: within a few ulps of the hypot's square), then the
+        // hypots only of the vertices within SQUARED_SLACK of the largest: any other lies surely below that one's
+        double[] sq = new double[p.length];
+        double largest = 0;
+        for (int i = 0; i < p.length; i++) {
+            int before = i == 0 ? last : i - 1;
+            int after = i > last ? 0 : i;
+            sq[i] = Math.min(segmentSquared(p[i], q[before], q[before + 1]),
+                    segmentSquared(p[i], q[after], q[after + 1]));
+            largest = Math.max(largest, sq[i]);
+        }
+        if (!(largest > 1e-250 && largest < 1e250)) {
+            return allLocalDistance(p, q);
+        }
+        double cut = largest * (1 - SQUARED_SLACK);
+        double most = 0;
+        for (int i = 0; i < p.length; i++) {
+            if (sq[i] >= cut) {
+                int before = i == 0 ? last : i - 1;
+                int after = i > last ? 0 : i;
+                most = Math.max(most, Math.min(segmentDistance(p[i], q[before], q[before + 1]),
+                        segmentDistance(p[i], q[after], q[after + 1])));
+            }
+        }
+        return most;
+    }
+
+    /** The square of segmentDistance's value, up to rounding: the same branches, squared sums for the hypots. */
+    private static double segmentSquared(Coordinate c, Coordinate s, Coordinate e) {
+        double dx = e.x - s.x;
+        double dy = e.y - s.y;
+        double r = ((c.x - s.x) * dx + (c.y - s.y) * dy) / (dx * dx + dy * dy);
+        if (r > 0 && r < 1) {
+            double px = s.x + r * dx - c.x;
+            double py = s.y + r * dy - c.y;
+            return px * px + py * py;
+        }
+        return Math.min((s.x - c.x) * (s.x - c.x) + (s.y - c.y) * (s.y - c.y),
+                (e.x - c.x) * (e.x - c.x) + (e.y - c.y) * (e.y - c.y));
+    }
+
+    /** {@link #localDistance} from every vertex's hypots (out of the squares' range). */
+    private static double allLocalDistance(Coordinate[] p, Coordinate[] q) {
+        int last = q.length - 2;
         double most = 0;
         for (int i = 0; i < p.length; i++) {
             int before = i == 0 ? last : i - 1;
