@@ -228,7 +228,7 @@ final class SlotSpike {
                     px = s.x + r * dx;
                     py = s.y + r * dy;
                 } else {
-                    boolean toStart = Math.hypot(s.x - c.x, s.y - c.y) < Math.hypot(e.x - c.x, e.y - c.y);
+                    boolean toStart = closerToStart(c, s, e);
                     px = toStart ? s.x : e.x;
                     py = toStart ? s.y : e.y;
                 }
@@ -245,6 +245,26 @@ final class SlotSpike {
     }
 
     /**
+     * {@code Math.hypot(s.x - c.x, s.y - c.y) < Math.hypot(e.x - c.x, e.y - c.y)}, from the squared distances where
+     * they differ by more than {@link #SQUARED_SLACK}: each hypot lies within 1 ulp of its true length and each
+     * squared sum within 2 ulps of its square (in range, away from under- and overflow), so then the hypots compare
+     * as the squares do; else the hypots are compared.
+     */
+    private static boolean closerToStart(Coordinate c, Coordinate s, Coordinate e) {
+        double ds = (s.x - c.x) * (s.x - c.x) + (s.y - c.y) * (s.y - c.y);
+        double de = (e.x - c.x) * (e.x - c.x) + (e.y - c.y) * (e.y - c.y);
+        if (ds > 1e-250 && de > 1e-250 && ds < 1e250 && de < 1e250) {
+            if (ds < de * (1 - SQUARED_SLACK)) {
+                return true;
+            }
+            if (ds > de * (1 + SQUARED_SLACK)) {
+                return false;
+            }
+        }
+        return Math.hypot(s.x - c.x, s.y - c.y) < Math.hypot(e.x - c.x, e.y - c.y);
+    }
+
+    /**
      * An upper bound of the Hausdorff distance of two closed rings of the same vertex count: each vertex's distance
      * to the two sides of the other ring at its like-numbered vertex (the least over some sides is at least the
      * least over all); infinity for rings of different vertex counts.
@@ -258,6 +278,50 @@ final class SlotSpike {
 
     private static double localDistance(Coordinate[] p, Coordinate[] q) {
         int last = q.length - 2; // side j runs from q[j] to q[j + 1]; side last closes the ring
+        // each vertex's squared distance first (segmentSquared: within a few ulps of the hypot's square), then the
+        // hypots only of the vertices within SQUARED_SLACK of the largest: any other lies surely below that one's
+        double[] sq = new double[p.length];
+        double largest = 0;
+        for (int i = 0; i < p.length; i++) {
+            int before = i == 0 ? last : i - 1;
+            int after = i > last ? 0 : i;
+            sq[i] = Math.min(segmentSquared(p[i], q[before], q[before + 1]),
+                    segmentSquared(p[i], q[after], q[after + 1]));
+            largest = Math.max(largest, sq[i]);
+        }
+        if (!(largest > 1e-250 && largest < 1e250)) {
+            return allLocalDistance(p, q);
+        }
+        double cut = largest * (1 - SQUARED_SLACK);
+        double most = 0;
+        for (int i = 0; i < p.length; i++) {
+            if (sq[i] >= cut) {
+                int before = i == 0 ? last : i - 1;
+                int after = i > last ? 0 : i;
+                most = Math.max(most, Math.min(segmentDistance(p[i], q[before], q[before + 1]),
+                        segmentDistance(p[i], q[after], q[after + 1])));
+            }
+        }
+        return most;
+    }
+
+    /** The square of segmentDistance's value, up to rounding: the same branches, squared sums for the hypots. */
+    private static double segmentSquared(Coordinate c, Coordinate s, Coordinate e) {
+        double dx = e.x - s.x;
+        double dy = e.y - s.y;
+        double r = ((c.x - s.x) * dx + (c.y - s.y) * dy) / (dx * dx + dy * dy);
+        if (r > 0 && r < 1) {
+            double px = s.x + r * dx - c.x;
+            double py = s.y + r * dy - c.y;
+            return px * px + py * py;
+        }
+        return Math.min((s.x - c.x) * (s.x - c.x) + (s.y - c.y) * (s.y - c.y),
+                (e.x - c.x) * (e.x - c.x) + (e.y - c.y) * (e.y - c.y));
+    }
+
+    /** {@link #localDistance} from every vertex's hypots (out of the squares' range). */
+    private static double allLocalDistance(Coordinate[] p, Coordinate[] q) {
+        int last = q.length - 2;
         double most = 0;
         for (int i = 0; i < p.length; i++) {
             int before = i == 0 ? last : i - 1;
@@ -276,7 +340,8 @@ final class SlotSpike {
         if (r > 0 && r < 1) {
             return Math.hypot(s.x + r * dx - c.x, s.y + r * dy - c.y);
         }
-        return Math.min(Math.hypot(s.x - c.x, s.y - c.y), Math.hypot(e.x - c.x, e.y - c.y));
+        // the lesser of the two ends' hypots: the one closerToStart names (equal hypots: either is the value)
+        return closerToStart(c, s, e) ? Math.hypot(s.x - c.x, s.y - c.y) : Math.hypot(e.x - c.x, e.y - c.y);
     }
 
     /** One slot: where its spike leaves b's side {@code side} (P), its tip T, and a's vertices it is matched to. */
@@ -503,8 +568,11 @@ final class SlotSpike {
             sideLength = new double[n];
             sideDirection = new double[n][];
             for (int i = 0; i < n; i++) {
-                sideLength[i] = a[i].distance(a[(i + 1) % n]);
-                sideDirection[i] = unit(a[i], a[(i + 1) % n]);
+                Coordinate e = a[(i + 1) % n];
+                sideLength[i] = a[i].distance(e);
+                // unit(a[i], e) from that length: its hypot of the negated differences is the same value (hypot
+                // takes absolute values first), the quotients the same
+                sideDirection[i] = new double[] {(e.x - a[i].x) / sideLength[i], (e.y - a[i].y) / sideLength[i]};
             }
             offB = new boolean[n];
             for (int i = 0; i < n; i++) {
@@ -592,16 +660,70 @@ final class SlotSpike {
          * length and direction do not depend on which way along it they are asked, hypot ignoring signs).
          */
         private double[] wallBeside(int from, int step, double jog) {
+            // the neighbours by a wrap instead of ((i + step) % n + n) % n: the same index, no integer division
             int i = from;
             for (int s = 0; s < JOGS; s++) {
-                int j = ((i + step) % n + n) % n;
+                int j = step(i, step);
                 if (sideLength[step < 0 ? j : i] >= jog) {
                     break;
                 }
                 i = j;
             }
-            int j = ((i + step) % n + n) % n;
+            int j = step(i, step);
             return step < 0 ? sideDirection[j] : sideDirection[i];
+        }
+
+        /**
+         * Whether the ragged chain from k to k2 (of that length) surely fails the first tests below (its length
+         * above 2.5 × its span, or its walls not opposite within 2 × {@value #LOOSE}°), decided without the span's
+         * hypot: √(dx² + dy²) and hypot are both within a few ulps of the true span (away from under- and
+         * overflow), so the span lies within ±1e-9 of √ and every comparison decided with that margin is decided
+         * as the span decides it; the walls beside then are the same sides wallBeside finds. A prefilter: false
+         * where not sure, and the tests are made again as before.
+         */
+        private boolean surelyNot(int k, int k2, double chain) {
+            double dx = a[k2].x - a[k].x;
+            double dy = a[k2].y - a[k].y;
+            double approx = Math.sqrt(dx * dx + dy * dy);
+            if (!(approx > 1e-100 && approx < 1e100)) {
+                return false;
+            }
+            double lo = approx * (1 - 1e-9);
+            double hi = approx * (1 + 1e-9);
+            if (chain > 2.5 * hi) {
+                return true;
+            }
+            if (!(chain <= 2.5 * lo)) {
+                return false;
+            }
+            double[] in = sureWallBeside(k, -1, lo / 4, hi / 4);
+            double[] out = sureWallBeside(k2, 1, lo / 4, hi / 4);
+            return in != null && out != null
+                    && in[0] * -out[0] + in[1] * -out[1] < Math.cos(Math.toRadians(2 * LOOSE));
+        }
+
+        /** {@link #wallBeside} for a jog between lo and hi, or null when a side's length lies between them. */
+        private double[] sureWallBeside(int from, int step, double lo, double hi) {
+            int i = from;
+            for (int s = 0; s < JOGS; s++) {
+                int j = step(i, step);
+                double l = sideLength[step < 0 ? j : i];
+                if (l >= hi) {
+                    break;
+                }
+                if (!(l < lo)) {
+                    return null;
+                }
+                i = j;
+            }
+            int j = step(i, step);
+            return step < 0 ? sideDirection[j] : sideDirection[i];
+        }
+
+        /** The vertex after i (step 1) or before it (step −1) on a's ring, i in [0, n). */
+        private int step(int i, int step) {
+            int j = i + step;
+            return j < 0 ? j + n : j >= n ? j - n : j;
         }
 
         /** Per corner of b, whether it lies off a's ring (as {@link #mouthCorner} asks). */
@@ -651,8 +773,9 @@ final class SlotSpike {
                     int i = (last - 1 + n) % n; // the run's last side, from i to last
                     Coordinate c = mid(a[i], a[last]);
                     for (int j = 0; j < corners.length; j++) {
-                        if (c.distance(b[corners[j]]) > deepest[j]) {
-                            deepest[j] = c.distance(b[corners[j]]);
+                        double d = c.distance(b[corners[j]]); // once: the same value both times
+                        if (d > deepest[j]) {
+                            deepest[j] = d;
                             end[j] = i;
                         }
                     }
@@ -708,7 +831,7 @@ final class SlotSpike {
                 boolean near = false;
                 for (int k = 0; k < n && !near; k++) {
                     near = k != i && (k + 1) % n != i && !far(a[i], a[k], a[(k + 1) % n], DEEP * tol)
-                            && Distance.pointToSegment(a[i], a[k], a[(k + 1) % n]) <= DEEP * tol;
+                            && nearSide(a[i], a[k], a[(k + 1) % n], DEEP * tol, true); // pointToSegment <=
                 }
                 crowded[i] = (byte) (near ? 1 : 2);
             }
@@ -732,13 +855,17 @@ final class SlotSpike {
         private int deepestSide(int first, int count, Coordinate p) {
             int end = -1;
             double deepest = -1;
+            int i = first;
             for (int s = 0; s + 1 < count; s++) {
-                int i = (first + s) % n;
-                Coordinate c = new Coordinate((a[i].x + a[(i + 1) % n].x) / 2, (a[i].y + a[(i + 1) % n].y) / 2);
-                if (c.distance(p) > deepest) {
-                    deepest = c.distance(p);
+                int i1 = step(i, 1);
+                // the middle's distance once (Coordinate.distance is Math.hypot of these differences: javap,
+                // jts-core 1.20.0)
+                double d = Math.hypot((a[i].x + a[i1].x) / 2 - p.x, (a[i].y + a[i1].y) / 2 - p.y);
+                if (d > deepest) {
+                    deepest = d;
                     end = i;
                 }
+                i = i1;
             }
             return end;
         }
@@ -959,15 +1086,22 @@ final class SlotSpike {
             double cosLoose = Math.cos(Math.toRadians(LOOSE));
             for (int k = 0; k < n; k++) {
                 double chain = 0;
+                int k2 = k; // (k + m) % n, stepped on: no integer division per m
                 for (int m = 1; m <= RAGGED && m < n / 2; m++) {
-                    int k2 = (k + m) % n;
-                    int prev = (k2 - 1 + n) % n;
+                    int prev = k2;
+                    k2 = step(k2, 1);
                     if (!offB[prev] || !offB[k2]) {
                         break; // (a part's search stops, too, at the first vertex outside the part's envelope)
                     }
                     chain += sideLength[prev];
+                    if (m < 2) {
+                        continue; // before the span is measured: one side is no chain
+                    }
+                    if (surelyNot(k, k2, chain)) {
+                        continue;
+                    }
                     double span = a[k].distance(a[k2]);
-                    if (m < 2 || chain > 2.5 * span) {
+                    if (chain > 2.5 * span) {
                         continue;
                     }
                     double[] in = wallBeside(k, -1, span / 4);
@@ -1044,24 +1178,70 @@ final class SlotSpike {
     /** Whether a side of the closed ring lies nearer q than d (or as near, when inclusive): Distance.pointToSegment. */
     private static boolean nearRing(Coordinate[] ring, Coordinate q, double d, boolean inclusive) {
         for (int j = 0; j + 1 < ring.length; j++) {
-            if (far(q, ring[j], ring[j + 1], d)) {
-                continue;
-            }
-            double s = Distance.pointToSegment(q, ring[j], ring[j + 1]);
-            if (s < d || inclusive && s == d) {
+            if (!far(q, ring[j], ring[j + 1], d) && nearSide(q, ring[j], ring[j + 1], d, inclusive)) {
                 return true;
             }
         }
         return false;
     }
 
+    /** Slack on a squared distance compared to d², far above the few ulps by which it and hypot² differ. */
+    private static final double SQUARED_SLACK = 1e-9;
+
+    /**
+     * Whether {@code Distance.pointToSegment(q, s, e)} is below d (or equal to it, when inclusive), without its
+     * hypot where that is sure. JTS 1.20's pointToSegment (javap) gives q.distance(s) for s = e, else with r the
+     * projection's parameter (computed below by the same expression) q.distance(s) for r &lt;= 0, q.distance(e) for
+     * r &gt;= 1, else |…| × √len2 (asked as is). Coordinate.distance is Math.hypot(dx, dy), within 1 ulp of the
+     * true length, and dx² + dy² within 2 ulps of its square (away from under- and overflow: d² in range makes
+     * those sure too), so where the squared distance lies more than {@link #SQUARED_SLACK} off d² it says how
+     * hypot compares to d; else pointToSegment is asked.
+     */
+    private static boolean nearSide(Coordinate q, Coordinate s, Coordinate e, double d, boolean inclusive) {
+        double dd = d * d;
+        if (!(s.x == e.x && s.y == e.y) && dd > 1e-280 && dd < 1e280) {
+            double len2 = (e.x - s.x) * (e.x - s.x) + (e.y - s.y) * (e.y - s.y);
+            double r = ((q.x - s.x) * (e.x - s.x) + (q.y - s.y) * (e.y - s.y)) / len2;
+            Coordinate c = r <= 0.0 ? s : r >= 1.0 ? e : null;
+            if (c != null) {
+                double d2 = (q.x - c.x) * (q.x - c.x) + (q.y - c.y) * (q.y - c.y);
+                if (d2 > dd * (1 + SQUARED_SLACK)) {
+                    return false;
+                }
+                if (d2 < dd * (1 - SQUARED_SLACK)) {
+                    return true;
+                }
+            }
+        }
+        double t = Distance.pointToSegment(q, s, e);
+        return t < d || inclusive && t == d;
+    }
+
     /** The least Distance.pointToSegment from q to a side of the closed ring (what IndexedFacetDistance gives). */
     private static double distanceToSides(Coordinate[] ring, Coordinate q) {
         double least = Double.POSITIVE_INFINITY;
         for (int j = 0; j + 1 < ring.length; j++) {
-            least = Math.min(least, Distance.pointToSegment(q, ring[j], ring[j + 1]));
+            if (!surelyFarther(q, ring[j], ring[j + 1], least)) {
+                least = Math.min(least, Distance.pointToSegment(q, ring[j], ring[j + 1]));
+            }
         }
         return least;
+    }
+
+    /**
+     * Whether {@code Distance.pointToSegment(q, s, e)} surely exceeds d (then the least is not changed by it): where
+     * JTS 1.20 takes an end's hypot ({@link #nearSide}: the same r), its squared distance more than
+     * {@link #SQUARED_SLACK} above d²; false where not sure.
+     */
+    private static boolean surelyFarther(Coordinate q, Coordinate s, Coordinate e, double d) {
+        double dd = d * d;
+        if (s.x == e.x && s.y == e.y || !(dd > 1e-280 && dd < 1e280)) {
+            return false;
+        }
+        double len2 = (e.x - s.x) * (e.x - s.x) + (e.y - s.y) * (e.y - s.y);
+        double r = ((q.x - s.x) * (e.x - s.x) + (q.y - s.y) * (e.y - s.y)) / len2;
+        Coordinate c = r <= 0.0 ? s : r >= 1.0 ? e : null;
+        return c != null && (q.x - c.x) * (q.x - c.x) + (q.y - c.y) * (q.y - c.y) > dd * (1 + SQUARED_SLACK);
     }
 
     /**
@@ -1360,9 +1540,12 @@ final class SlotSpike {
         for (int s = 0; s < n / 2; s++) {
             int j = ((i + step) % n + n) % n;
             double along = (a[j].x - t.x) * u[0] + (a[j].y - t.y) * u[1];
-            double[] d = unit(a[i], a[j]);
-            boolean wall = d[0] * u[0] + d[1] * u[1] >= cos;
-            if (!wall && a[i].distance(a[j]) >= jog) {
+            // unit(a[i], a[j]) and a[i].distance(a[j]) from one hypot: the same value (of the negated differences)
+            double dx = a[j].x - a[i].x;
+            double dy = a[j].y - a[i].y;
+            double l = Math.hypot(dx, dy);
+            boolean wall = dx / l * u[0] + dy / l * u[1] >= cos;
+            if (!wall && l >= jog) {
                 return s == 0 ? -1 : i; // the wall turns away at i
             }
             if (along >= mouth) {
