@@ -53,7 +53,7 @@ import org.tafbm.construction.RingPlan;
  * ring, so each side of the V keeps the wall of a beside it instead of growing from nothing. The caller keeps the
  * spiked plan only when it is simple at the plan-time probes and {@link #steadier} than the plain one (which must
  * not be steady enough without it, {@link #enough}); rings of more than {@value #MAX_VERTICES} vertices are not
- * searched. Stateless.
+ * searched. Stateless (each call's {@code Search} and parts are its own).
  */
 final class SlotSpike {
     /**
@@ -387,7 +387,7 @@ final class SlotSpike {
             // a slot's length is at most the diagonal and its area below length² / ASPECT: a cheap first test
             if (c instanceof Polygon polygon && polygon.getArea() > 0
                     && diagonal * diagonal > ASPECT * polygon.getArea()) {
-                Part part = new Part(polygon, s.tol);
+                Part part = new Part(polygon, s.tol, s.floating);
                 Slot found = s.slot(part);
                 if (found == null) {
                     found = s.byEndWall(part);
@@ -410,7 +410,7 @@ final class SlotSpike {
         if (pocket == null) {
             return null; // no two neighbouring vertices of a inside the slot's side of b: no slot (and no overlay)
         }
-        if (!s.mayFind(pocket)) {
+        if (!s.mayFind(pocket) && s.floating) {
             return null; // no candidate of any part could run inside it: no slot (and no overlay)
         }
         return s;
@@ -420,11 +420,25 @@ final class SlotSpike {
      * How far (in units of the tolerance) a point must lie from the difference b − a (a − b for holes) to be out of
      * every part's covering (its buffer by the tolerance): the buffer's offset curves lie at the tolerance from
      * the part (its input simplified by 1/100 of it, its arcs' chords inside), so 4 leaves room for the rounding of
-     * the overlay's and the buffer's nodes, and for a first precision fallback of either (OverlayNGRobust snaps by
-     * 1e-12 of the coordinates' magnitude, BufferOp rounds to 12 digits, both below the tolerance on the bundled
-     * data). A spike with such a point is not covered: it is rejected without the buffer.
+     * the overlay's and the buffer's nodes, and for a first precision fallback of either where the rings are
+     * {@link Search#floating} (elsewhere no test relies on it). A spike with such a point is not covered: it is
+     * rejected without the buffer.
      */
     private static final double DEEP = 4;
+
+    /** {@link Search#floating}: how many ulps of the largest ordinate the tolerance is at least. */
+    private static final double FLOATING = 1e4;
+
+    /** The largest absolute ordinate of the rings' vertices. */
+    private static double largestOrdinate(Coordinate[] a, Coordinate[] b) {
+        double most = 0;
+        for (Coordinate[] r : new Coordinate[][] {a, b}) {
+            for (Coordinate c : r) {
+                most = Math.max(most, Math.max(Math.abs(c.x), Math.abs(c.y)));
+            }
+        }
+        return most;
+    }
 
     /** How many parts each leg of a spike is cut into for the points tested against {@link #DEEP}. */
     private static final int SAMPLES = 8;
@@ -453,11 +467,14 @@ final class SlotSpike {
         private final Coordinate[][] rings;
         private final double tol;
         private final PointLocator locator = new PointLocator();
+        /** Whether the tests without the covering apply ({@link Search#floating}); else the covering is asked. */
+        private final boolean shortcuts;
         private Geometry covering;
 
-        Part(Polygon polygon, double tol) {
+        Part(Polygon polygon, double tol, boolean shortcuts) {
             this.polygon = polygon;
             this.tol = tol;
+            this.shortcuts = shortcuts;
             area = polygon.getArea();
             near = new Envelope(polygon.getEnvelopeInternal());
             near.expandBy(tol);
@@ -483,6 +500,10 @@ final class SlotSpike {
          * tolerance from the part (then the covering cannot cover it), else the covering is asked.
          */
         boolean covers(GeometryFactory f, Coordinate... line) {
+            if (!shortcuts) {
+                covering = covering != null ? covering : polygon.buffer(tol);
+                return covering.covers(f.createLineString(line));
+            }
             for (int i = 0; i + 1 < line.length; i++) {
                 for (int j : SAMPLED) {
                     if (!within(at(line[i], line[i + 1], j / (double) SAMPLES), DEEP * tol, false)) {
@@ -505,8 +526,9 @@ final class SlotSpike {
          * Whether the segment lies within tol / 4 of the part, shown so: its ends lie within tol / 16 of it and the
          * segment less tol / 8 at each end crosses none of its rings and has its middle inside. Such a segment is
          * covered by the part's buffer by tol, whose boundary keeps 0.99 × tol from the part (offset curves at tol,
-         * arcs' chords of 11.25° at cos 5.6° × tol; the input's simplification only fills its dents): the covering
-         * need not be made. The crossings are found by RobustLineIntersector (robust orientation), so the
+         * arcs' chords of 11.25° at cos 5.6° × tol; the input's simplification only fills its dents) when it is
+         * made in floating precision (asked only where the rings are {@link Search#floating}): the covering need
+         * not be made. The crossings are found by RobustLineIntersector (robust orientation), so the
          * shortened segment is in the part's interior where this says so.
          */
         private boolean inside(Coordinate s, Coordinate e) {
@@ -542,6 +564,15 @@ final class SlotSpike {
         final Coordinate[] cb;
         final Polygon pb;
         final double tol;
+        /**
+         * Whether the tolerance is at least {@value #FLOATING} ulps of the rings' largest ordinate, so that the
+         * overlay and the buffer, in floating precision or at their first fallback (OverlayNGRobust snaps by 1e-12
+         * of the ordinates, about 4,500 ulps; BufferOp rounds to 12 digits, half a grid of 10^(d − 12), d the
+         * ordinates' digits: at most about 22,500 ulps), move no node by more than about 2.7 × tol: within
+         * {@link #DEEP}'s margin. The tests that decide without the overlay or the covering rely on it; where it
+         * fails (tiny rings far from the origin), every part is made and its covering asked, as before them.
+         */
+        final boolean floating;
         private final boolean holes;
         private final double walls;
         private final boolean[] offB;
@@ -565,6 +596,7 @@ final class SlotSpike {
             cb = closed(b);
             pb = f.createPolygon(cb);
             tol = 1e-6 * Math.sqrt(pb.getArea());
+            floating = tol > FLOATING * Math.ulp(largestOrdinate(a, b));
             sideLength = new double[n];
             sideDirection = new double[n][];
             for (int i = 0; i < n; i++) {
@@ -744,9 +776,10 @@ final class SlotSpike {
         }
 
         /**
-         * Whether some run of a's vertices that lie in b's material could be what {@link #slot} accepts in a part.
-         * A part's inner vertices are such vertices (off b's ring, and a vertex outside b lies farther than tol from
-         * b − a), so its one run of them is a run of these, 2 to n − 2 long; its mouth x1, x2 and its spike's end
+         * Whether some run of a's vertices off b's ring, each in the slot's side of b or within {@link #DEEP} × tol
+         * of b's ring, could be what {@link #slot} accepts in a part. A part's inner vertices (off b's ring, within
+         * tol of the part) are such vertices, as the part lies on that side of b up to the rounding of the overlay's
+         * nodes, so its one run of them is a run of these, 2 to n − 2 long; its mouth x1, x2 and its spike's end
          * T from P (the deepest middle of its sides) depend on the run and P alone, P is either the mouth's middle
          * on b's side (not at its ends) or the one corner of b off a's ring on the part (which is no corner
          * {@link #deep} in a), the spike must be longer than {@value #MOUTH} × the mouth, and it must run inside
@@ -756,9 +789,15 @@ final class SlotSpike {
             boolean[] off = offA();
             int[] corners = java.util.stream.IntStream.range(0, b.length).filter(k -> off[k] && !deep(b[k]))
                     .toArray();
+            boolean[] runs = new boolean[n];
+            for (int i = 0; i < n; i++) {
+                // a vertex just off the slot's side of b may still be within tol of a part that its rounding puts
+                // a little beyond b's ring: no margin is left to that (joined still asks for the side itself)
+                runs[i] = pocket[i] || offB[i] && nearRing(cb, a[i], DEEP * tol, true);
+            }
             Coordinate[] mouthEnds = new Coordinate[n];
             for (int first = 0; first < n; first++) {
-                if (!pocket[first] || joined(pocket, (first - 1 + n) % n, first)) {
+                if (!runs[first] || joined(pocket, (first - 1 + n) % n, first)) {
                     continue;
                 }
                 Coordinate x1 = crossing(a[(first - 1 + n) % n], a[first]);
@@ -767,7 +806,7 @@ final class SlotSpike {
                 Arrays.fill(deepest, -1);
                 for (int count = 2; count <= n - 2; count++) {
                     int last = (first + count - 1) % n;
-                    if (!pocket[last]) {
+                    if (!runs[last]) {
                         break;
                     }
                     int i = (last - 1 + n) % n; // the run's last side, from i to last
@@ -979,7 +1018,7 @@ final class SlotSpike {
             if (in[0] * -out[0] + in[1] * -out[1] < Math.cos(Math.toRadians(walls))) {
                 return null; // the walls beside the end wall are not opposite
             }
-            if (deep(mid(a[k], a[k1]))) {
+            if (floating && deep(mid(a[k], a[k1]))) {
                 return null; // its middle is farther than tol from every part: the parts' search skips it
             }
             double[] u = unit(new Coordinate(0, 0), new Coordinate(out[0] - in[0], out[1] - in[1]));

@@ -265,4 +265,36 @@ class SlotClosureTest {
                 6_672_000);
         return (Polygon) NlsPairs.FACTORY.createGeometry(t.transform(g));
     }
+
+    /**
+     * Review of 0e3cc99: an NLS pair scaled by 1e-3 and moved to (7e6, 7e6), where the tolerance is about 60 ulps of
+     * the ordinates and the part's buffer comes from BufferOp's reduced-precision fallback (it does not cover the
+     * spike though the part does). The tests that decide without the covering must not apply there: the search
+     * asks the covering, as before them, and finds no slot.
+     */
+    @Test
+    void aTinySlotFarFromTheOriginIsJudgedByItsCovering() throws Exception {
+        org.locationtech.jts.io.WKTReader reader = new org.locationtech.jts.io.WKTReader(NlsPairs.FACTORY);
+        Polygon a = (Polygon) reader.read("POLYGON ((7000386.598447014 7006673.5027467115, 7000386.600104272 7006673.487912458, "
+                + "7000386.602738107 7006673.488082519, 7000386.602616036 7006673.489225034, "
+                + "7000386.615031597 7006673.490501699, 7000386.615952253 7006673.491633366, "
+                + "7000386.617531079 7006673.490602483, 7000386.619049142 7006673.477836191, "
+                + "7000386.6173642995 7006673.476721165, 7000386.616051496 7006673.478189716, "
+                + "7000386.604178276 7006673.477055172, 7000386.604073598 7006673.47814359, "
+                + "7000386.601226878 7006673.4778715, 7000386.602887582 7006673.463007613, "
+                + "7000386.633098865 7006673.465423175, 7000386.6285573095 7006673.506107194, "
+                + "7000386.624986664 7006673.5380930165, 7000386.624631976 7006673.541272552, "
+                + "7000386.624078271 7006673.546233779, 7000386.624153869 7006673.546611614, "
+                + "7000386.624189732 7006673.546995694, 7000386.624168719 7006673.547529945, "
+                + "7000386.623833089 7006673.548670848, 7000386.623041484 7006673.5492237285, "
+                + "7000386.593210465 7006673.549608336, 7000386.593556438 7006673.546507832, "
+                + "7000386.594021243 7006673.542352446, 7000386.594393187 7006673.53902333, "
+                + "7000386.598447014 7006673.5027467115))");
+        Polygon b = (Polygon) reader.read("POLYGON ((7000386.6006191075 7006673.46278362, 7000386.63458988 7006673.465587857, "
+                + "7000386.630106752 7006673.506285114, 7000386.626309295 7006673.550672969, "
+                + "7000386.591743335 7006673.550947785, 7000386.597729482 7006673.502628529, "
+                + "7000386.6006191075 7006673.46278362))");
+        assertThat(SlotSpike.of(NlsPairs.FACTORY, Rings.cleanCcw(a.getExteriorRing()),
+                Rings.cleanCcw(b.getExteriorRing()), false)).isNull();
+    }
 }
