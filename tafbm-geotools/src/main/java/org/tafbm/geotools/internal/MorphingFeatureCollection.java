@@ -109,6 +109,11 @@ public final class MorphingFeatureCollection extends DecoratingSimpleFeatureColl
      * AbstractFeatureFactoryImpl.createSimpleFeature).
      */
     static final class MorphingIterator implements SimpleFeatureIterator {
+        /**
+         * What {@code new SimpleFeatureBuilder(schema)} looks up, looked up once: a registry lookup (hints made and
+         * merged, the registry scanned) costs more than a request's worth of features at a cached plan.
+         */
+        private static final FeatureFactory FEATURES = CommonFactoryFinder.getFeatureFactory(null);
         private final SimpleFeatureIterator delegate;
         private final FeatureMorpher.Session session;
         private final SimpleFeatureType schema;
@@ -122,7 +127,7 @@ public final class MorphingFeatureCollection extends DecoratingSimpleFeatureColl
             this.delegate = delegate;
             this.session = morpher.session();
             this.schema = morpher.schema();
-            this.factory = CommonFactoryFinder.getFeatureFactory(null); // what new SimpleFeatureBuilder(schema) uses
+            this.factory = FEATURES;
             this.builder = new SimpleFeatureBuilder(schema, factory);
             GeometryDescriptor geometry = schema.getGeometryDescriptor();
             this.geometryName = geometry.getLocalName();
