@@ -46,9 +46,10 @@ import org.tafbm.map.MapMatcher;
  *       map that is panned and zoomed over the same buildings.</li>
  *   <li>{@link #morphCold}: the process where no plan is in the cache: the benchmark cycles through
  *       {@value #COLD_SETS} layers of different buildings ({@value #COLD_SETS} × {@value #FEATURES} pairs, more than
- *       the {@value MorphProcess#DEFAULT_CACHE_SIZE}-plan cache holds, and the cache drops the least recently
- *       used plan), so every feature of a pass was evicted long before it comes round again. Each feature costs a
- *       plan, a cache insertion and an evaluation: the first view of an area.</li>
+ *       the {@value MorphProcess#DEFAULT_CACHE_SIZE}-plan cache holds, and the cache drops a plan not used
+ *       since its clock hand last passed it, about a cache's worth of insertions earlier), so every feature of a
+ *       pass was evicted long before it comes round again. Each feature costs a plan, a cache insertion and an
+ *       evaluation: the first view of an area.</li>
  * </ul>
  *
  * <p>The layer is a GeoTools {@link MemoryDataStore} feature collection in EPSG:3067 with the detailed footprint
