@@ -410,6 +410,7 @@ final class SlotSpike {
         if (pocket == null) {
             return null; // no two neighbouring vertices of a inside the slot's side of b: no slot (and no overlay)
         }
+        s.candidates();
         if (!s.mayFind(pocket) && s.floating) {
             return null; // no candidate of any part could run inside it: no slot (and no overlay)
         }
@@ -635,26 +636,34 @@ final class SlotSpike {
         }
 
         /**
-         * Whether a candidate of some part of the difference could pass that part's tests; the end walls' and ragged
-         * ends' candidates are kept for them. Every slot {@link #slot} or {@link #byEndWall} returns is such a
-         * candidate whose spike the part's covering covers, and a spike with a point {@link #DEEP} × tol inside the
-         * ring the difference takes away (a's for a shell, b's for a hole) or outside the one it is taken from is
-         * not covered by any part's covering: false only where neither search of any part can find a slot.
+         * Makes the end walls' and ragged ends' candidates, from the rings alone, for {@link #mayFind} and
+         * {@link #byEndWall}: called once by {@link SlotSpike#search} (after its cheaper early exits, before either).
          */
-        boolean mayFind(boolean[] pocket) {
+        void candidates() {
             endWalls = new EndWall[n];
-            boolean may = false;
             for (int k = 0; k < n; k++) {
-                EndWall e = endWall(k);
-                endWalls[k] = e;
-                may = may || e != null && (mayRun(e.straight()) || mayRun(e.square()) || mayRun(e.bent())
-                        || e.turned().stream().anyMatch(this::mayRun));
+                endWalls[k] = endWall(k);
             }
             if (walls < WALLS) {
                 ragged = raggedCandidates();
-                may = may || ragged.stream().anyMatch(r -> mayRun(r.slot()));
             }
-            return may || anyRunSlot(pocket);
+        }
+
+        /**
+         * Whether a candidate of some part of the difference could pass that part's tests ({@link #candidates} made
+         * first). Every slot {@link #slot} or {@link #byEndWall} returns is such a candidate whose spike the part's
+         * covering covers, and a spike with a point {@link #DEEP} × tol inside the ring the difference takes away
+         * (a's for a shell, b's for a hole) or outside the one it is taken from is not covered by any part's
+         * covering: false only where neither search of any part can find a slot.
+         */
+        boolean mayFind(boolean[] pocket) {
+            for (EndWall e : endWalls) {
+                if (e != null && (mayRun(e.straight()) || mayRun(e.square()) || mayRun(e.bent())
+                        || e.turned().stream().anyMatch(this::mayRun))) {
+                    return true;
+                }
+            }
+            return ragged.stream().anyMatch(r -> mayRun(r.slot())) || anyRunSlot(pocket);
         }
 
         private boolean mayRun(Slot s) {
