@@ -697,8 +697,11 @@ final class SlotSpike {
         }
 
         /**
-         * {@link SlotSpike#wallBeside} from the sides' lengths and directions made once (the same values: a side's
-         * length and direction do not depend on which way along it they are asked, hypot ignoring signs).
+         * The direction (along the ring) of the first side of a from vertex {@code from} (step −1: the side arriving
+         * there, +1: the side leaving it) that is not a jog shorter than {@code jog}, looking past up to
+         * {@value #JOGS} jogs: the wall beside an end wall whose corners jog. From the sides' lengths and
+         * directions made once (a side's length and direction do not depend on which way along it they are asked,
+         * hypot ignoring signs).
          */
         private double[] wallBeside(int from, int step, double jog) {
             // the neighbours by a wrap instead of ((i + step) % n + n) % n: the same index, no integer division
@@ -1035,7 +1038,7 @@ final class SlotSpike {
             if (walls < WALLS) {
                 Slot square = squareToB(a, b, k, u, tol, walls);
                 square = square != null && clearOf(ca, square.p(), square.t()) ? square : null;
-                Slot bent = bent(a, b, ca, k, u, tol, walls);
+                Slot bent = bent(k, u);
                 return straight == null && square == null && bent == null ? null
                         : new EndWall(straight, square, bent, List.of());
             }
@@ -1049,6 +1052,59 @@ final class SlotSpike {
                 }
             }
             return straight == null && turned.isEmpty() ? null : new EndWall(straight, null, null, turned);
+        }
+
+        /**
+         * The slot with end wall k of a shell's notch that bends once on its way in, or null: its walls run back from
+         * the end wall along u (within the search's walls, through jogs) to corners where both turn the same way, onto an
+         * outer leg whose walls are parallel (within them) and run to b's ring. The spike runs from T along
+         * the inner leg's centre line to C, where that meets the outer leg's centre line, and on along it to P on b's
+         * ring; the outer leg's line is square to b's side there (within {@link #SQUARE}, else turned square if
+         * within {@link #STRAIGHT}, the inner leg's turned with it, so the spike keeps a's angle at the bend). C is
+         * matched to the walls' corners. The spike (still to be tested to run inside the part) must be longer than
+         * {@value #ASPECT} × the wider leg's width.
+         */
+        private Slot bent(int k, double[] u) {
+            int k1 = (k + 1) % n;
+            Coordinate t = mid(a[k], a[k1]);
+            double jog = a[k].distance(a[k1]) / 4;
+            int cl = wallEnd(a, k, -1, t, u, Double.POSITIVE_INFINITY, jog, walls);
+            int cr = wallEnd(a, k1, 1, t, u, Double.POSITIVE_INFINITY, jog, walls);
+            if (cl < 0 || cr < 0 || cl == cr) {
+                return null;
+            }
+            double[] l1 = wallBeside(cl, -1, jog);
+            double[] r1 = wallBeside(cr, 1, jog);
+            if (-l1[0] * r1[0] - l1[1] * r1[1] < Math.cos(Math.toRadians(walls))) {
+                return null; // the outer leg's walls (both run towards the mouth) are not parallel
+            }
+            double[] u1 = unit(new Coordinate(0, 0), new Coordinate(r1[0] - l1[0], r1[1] - l1[1]));
+            double[] v1 = squareTo(b, centre(a[cl], a[cr], t, u, u1), u1);
+            if (v1 == null) {
+                return null;
+            }
+            // the inner leg's line turned as the outer one was, so the spike's angle at C is a's
+            double cos = u1[0] * v1[0] + u1[1] * v1[1];
+            double sin = u1[0] * v1[1] - u1[1] * v1[0];
+            double[] v = {u[0] * cos - u[1] * sin, u[0] * sin + u[1] * cos};
+            Coordinate c = centre(a[cl], a[cr], t, v, v1);
+            double[] hit = {Double.POSITIVE_INFINITY, -1};
+            if (c == null || (c.x - t.x) * v[0] + (c.y - t.y) * v[1] <= 0 || ray(b, c, v1, hit) < 0) {
+                return null;
+            }
+            int side = (int) hit[1];
+            Coordinate p = new Coordinate(c.x + hit[0] * v1[0], c.y + hit[0] * v1[1]);
+            int left = wallEnd(a, cl, -1, c, v1, hit[0], jog, walls);
+            int right = wallEnd(a, cr, 1, c, v1, hit[0], jog, walls);
+            double inner = c.distance(t);
+            double width = 2 * Math.max(Math.max(halfWidth(a, cl, k, t, v, inner), halfWidth(a, k1, cr, t, v, inner)),
+                    Math.max(halfWidth(a, left, cl, c, v1, hit[0]), halfWidth(a, cr, right, c, v1, hit[0])));
+            if (left < 0 || right < 0 || left == right || !(inner + hit[0] > ASPECT * width)
+                    || p.distance(b[side]) <= tol || p.distance(b[(side + 1) % b.length]) <= tol
+                    || !clearOf(ca, p, c) || !clearOf(ca, c, t)) {
+                return null;
+            }
+            return new Slot(side, p, t, left, k, right, false, new Bend(c, cl, cr));
         }
 
         /**
@@ -1377,83 +1433,8 @@ final class SlotSpike {
      */
     static final double LOOSE = 8;
 
-    /**
-     * The direction (along the ring) of the first side of a from vertex {@code from} (step −1: the side arriving
-     * there, +1: the side leaving it) that is not a jog shorter than {@code jog}, looking past up to
-     * {@value #JOGS} jogs: the wall beside an end wall whose corners jog.
-     */
-    private static double[] wallBeside(Coordinate[] a, int from, int step, double jog) {
-        int n = a.length;
-        int i = from;
-        for (int s = 0; s < JOGS; s++) {
-            int j = ((i + step) % n + n) % n;
-            if (a[i].distance(a[j]) >= jog) {
-                break;
-            }
-            i = j;
-        }
-        int j = ((i + step) % n + n) % n;
-        return step < 0 ? unit(a[j], a[i]) : unit(a[i], a[j]);
-    }
-
-    /** How many jogs at an end wall's corner {@link #wallBeside} looks past. */
+    /** How many jogs at an end wall's corner {@link Search#wallBeside} looks past. */
     static final int JOGS = 3;
-
-
-    /**
-     * The slot with end wall k of a shell's notch that bends once on its way in, or null: its walls run back from
-     * the end wall along u (within {@code walls}, through jogs) to corners where both turn the same way, onto an
-     * outer leg whose walls are parallel (within {@code walls}) and run to b's ring. The spike runs from T along
-     * the inner leg's centre line to C, where that meets the outer leg's centre line, and on along it to P on b's
-     * ring; the outer leg's line is square to b's side there (within {@link #SQUARE}, else turned square if
-     * within {@link #STRAIGHT}, the inner leg's turned with it, so the spike keeps a's angle at the bend). C is
-     * matched to the walls' corners. The spike (still to be tested to run inside the part) must be longer than
-     * {@value #ASPECT} × the wider leg's width.
-     */
-    private static Slot bent(Coordinate[] a, Coordinate[] b, Coordinate[] ca, int k, double[] u, double tol,
-            double walls) {
-        int n = a.length;
-        int k1 = (k + 1) % n;
-        Coordinate t = mid(a[k], a[k1]);
-        double jog = a[k].distance(a[k1]) / 4;
-        int cl = wallEnd(a, k, -1, t, u, Double.POSITIVE_INFINITY, jog, walls);
-        int cr = wallEnd(a, k1, 1, t, u, Double.POSITIVE_INFINITY, jog, walls);
-        if (cl < 0 || cr < 0 || cl == cr) {
-            return null;
-        }
-        double[] l1 = wallBeside(a, cl, -1, jog);
-        double[] r1 = wallBeside(a, cr, 1, jog);
-        if (-l1[0] * r1[0] - l1[1] * r1[1] < Math.cos(Math.toRadians(walls))) {
-            return null; // the outer leg's walls (both run towards the mouth) are not parallel
-        }
-        double[] u1 = unit(new Coordinate(0, 0), new Coordinate(r1[0] - l1[0], r1[1] - l1[1]));
-        double[] v1 = squareTo(b, centre(a[cl], a[cr], t, u, u1), u1);
-        if (v1 == null) {
-            return null;
-        }
-        // the inner leg's line turned as the outer one was, so the spike's angle at C is a's
-        double cos = u1[0] * v1[0] + u1[1] * v1[1];
-        double sin = u1[0] * v1[1] - u1[1] * v1[0];
-        double[] v = {u[0] * cos - u[1] * sin, u[0] * sin + u[1] * cos};
-        Coordinate c = centre(a[cl], a[cr], t, v, v1);
-        double[] hit = {Double.POSITIVE_INFINITY, -1};
-        if (c == null || (c.x - t.x) * v[0] + (c.y - t.y) * v[1] <= 0 || ray(b, c, v1, hit) < 0) {
-            return null;
-        }
-        int side = (int) hit[1];
-        Coordinate p = new Coordinate(c.x + hit[0] * v1[0], c.y + hit[0] * v1[1]);
-        int left = wallEnd(a, cl, -1, c, v1, hit[0], jog, walls);
-        int right = wallEnd(a, cr, 1, c, v1, hit[0], jog, walls);
-        double inner = c.distance(t);
-        double width = 2 * Math.max(Math.max(halfWidth(a, cl, k, t, v, inner), halfWidth(a, k1, cr, t, v, inner)),
-                Math.max(halfWidth(a, left, cl, c, v1, hit[0]), halfWidth(a, cr, right, c, v1, hit[0])));
-        if (left < 0 || right < 0 || left == right || !(inner + hit[0] > ASPECT * width)
-                || p.distance(b[side]) <= tol || p.distance(b[(side + 1) % b.length]) <= tol
-                || !clearOf(ca, p, c) || !clearOf(ca, c, t)) {
-            return null;
-        }
-        return new Slot(side, p, t, left, k, right, false, new Bend(c, cl, cr));
-    }
 
     /**
      * Where the line from t along u meets the centre line (direction d) between parallel walls through wl and wr,
