@@ -1056,8 +1056,8 @@ final class SlotSpike {
 
         /**
          * The slot with end wall k of a shell's notch that bends once on its way in, or null: its walls run back from
-         * the end wall along u (within the search's walls, through jogs) to corners where both turn the same way, onto an
-         * outer leg whose walls are parallel (within them) and run to b's ring. The spike runs from T along
+         * the end wall along u (within the search's walls, through jogs) to corners where both turn the same way,
+         * onto an outer leg whose walls are parallel (within them) and run to b's ring. The spike runs from T along
          * the inner leg's centre line to C, where that meets the outer leg's centre line, and on along it to P on b's
          * ring; the outer leg's line is square to b's side there (within {@link #SQUARE}, else turned square if
          * within {@link #STRAIGHT}, the inner leg's turned with it, so the spike keeps a's angle at the bend). C is
@@ -1183,7 +1183,7 @@ final class SlotSpike {
          * order of k and m. The walls beside it (past jogs) run back to b's ring each within {@value #LOOSE}° of
          * square to b's side there, one within {@value #STRAIGHT}° (a's notch with walls a few degrees off
          * parallel, 417551092); the spike runs from the chain's middle T, square to b's side; T is matched to k. A
-         * wall that runs on far along b's side past the mouth ({@link #wallsEndAtMouth}) is not a slot's.
+         * wall that runs on far along b's side past the mouth ({@link #wallsReach}) is not a slot's.
          */
         private List<Ragged> raggedCandidates() {
             List<Ragged> found = new ArrayList<>();
@@ -1227,7 +1227,7 @@ final class SlotSpike {
                     if (Math.min(l, r) < cosLoose || Math.max(l, r) < Math.cos(Math.toRadians(STRAIGHT))) {
                         continue;
                     }
-                    Slot c = wallsEndAtMouth(a, wallsReach(a, along(a, b, k, k2, v, tol, LOOSE), v), v, span / 4);
+                    Slot c = wallsReach(a, along(a, b, k, k2, v, tol, LOOSE), v, span / 4);
                     if (c != null && clearOf(ca, c.p(), c.t())) {
                         found.add(new Ragged(k, m, c));
                     }
@@ -1406,24 +1406,6 @@ final class SlotSpike {
         return true;
     }
 
-    /**
-     * The slot, or null when a wall's vertex past the mouth lies farther than {@code beyond} past it: a wall that
-     * runs on along b's next side, whose vertex past the mouth is far along that side (matched to P it would pull
-     * b's corner along; matched to its vertex short of the mouth instead, the jogs there fold against b's side).
-     */
-    private static Slot wallsEndAtMouth(Coordinate[] a, Slot s, double[] v, double beyond) {
-        if (s == null) {
-            return null;
-        }
-        double mouth = (s.p().x - s.t().x) * v[0] + (s.p().y - s.t().y) * v[1];
-        for (int i : new int[] {s.mouthStart(), s.mouthEnd()}) {
-            if ((a[i].x - s.t().x) * v[0] + (a[i].y - s.t().y) * v[1] > mouth + beyond) {
-                return null;
-            }
-        }
-        return s;
-    }
-
     /** The most sides a ragged end wall ({@link Search#raggedCandidates}) may have. */
     static final int RAGGED = 12;
 
@@ -1482,20 +1464,24 @@ final class SlotSpike {
         if (v[0] * u[0] + v[1] * u[1] < Math.cos(Math.toRadians(STRAIGHT))) {
             return null;
         }
-        return wallsReach(a, along(a, b, k, v, tol, walls), v);
+        return wallsReach(a, along(a, b, k, v, tol, walls), v, Double.POSITIVE_INFINITY);
     }
 
     /**
-     * The slot, or null when one of its walls ends (turns away) less than half way from its end to its mouth: a step
-     * of a's ring beside a long side, not a slot.
+     * The slot, or null when one of its walls ends (turns away) less than half way from its end to its mouth (a step
+     * of a's ring beside a long side, not a slot), or when a wall's vertex past the mouth lies farther than
+     * {@code beyond} past it (infinity: no such bound): a wall that runs on along b's next side, whose vertex past
+     * the mouth is far along that side (matched to P it would pull b's corner along; matched to its vertex short of
+     * the mouth instead, the jogs there fold against b's side).
      */
-    private static Slot wallsReach(Coordinate[] a, Slot s, double[] v) {
+    private static Slot wallsReach(Coordinate[] a, Slot s, double[] v, double beyond) {
         if (s == null) {
             return null;
         }
         double mouth = (s.p().x - s.t().x) * v[0] + (s.p().y - s.t().y) * v[1];
         for (int i : new int[] {s.mouthStart(), s.mouthEnd()}) {
-            if ((a[i].x - s.t().x) * v[0] + (a[i].y - s.t().y) * v[1] < mouth / 2) {
+            double along = (a[i].x - s.t().x) * v[0] + (a[i].y - s.t().y) * v[1];
+            if (along < mouth / 2 || along > mouth + beyond) {
                 return null;
             }
         }
