@@ -1435,17 +1435,7 @@ final class SlotSpike {
      * it and u is not within {@link #SQUARE}; null when it meets no side or is farther from square.
      */
     private static double[] squareTo(Coordinate[] b, Coordinate c, double[] u) {
-        double[] hit = {Double.POSITIVE_INFINITY, -1};
-        if (c == null || ray(b, c, u, hit) < 0) {
-            return null;
-        }
-        int side = (int) hit[1];
-        double[] d = unit(b[side], b[(side + 1) % b.length]);
-        if (square(u, d)) {
-            return u;
-        }
-        double[] v = {d[1], -d[0]}; // out of b (counter-clockwise: b's inside is on the left)
-        return v[0] * u[0] + v[1] * u[1] >= Math.cos(Math.toRadians(STRAIGHT)) ? v : null;
+        return c == null ? null : outOfB(b, c, u, true);
     }
 
     /**
@@ -1453,18 +1443,28 @@ final class SlotSpike {
      * {@link #STRAIGHT} of u), or null.
      */
     private static Slot squareToB(Coordinate[] a, Coordinate[] b, int k, double[] u, double tol, double walls) {
+        double[] v = outOfB(b, mid(a[k], a[(k + 1) % a.length]), u, false);
+        return v == null ? null : wallsReach(a, along(a, b, k, v, tol, walls), v, Double.POSITIVE_INFINITY);
+    }
+
+    /**
+     * The outward normal of the side of b that the ray from c along u meets, if within {@link #STRAIGHT} of u (or u
+     * itself when {@code keepSquare} and u is within {@link #SQUARE} of square to that side); null when the ray
+     * meets no side or the normal is farther from u. (A side met has a finite direction and u a finite one, since
+     * a ray along a NaN direction meets none: the dot product is never NaN.)
+     */
+    private static double[] outOfB(Coordinate[] b, Coordinate c, double[] u, boolean keepSquare) {
         double[] hit = {Double.POSITIVE_INFINITY, -1};
-        ray(b, mid(a[k], a[(k + 1) % a.length]), u, hit);
-        if (hit[1] < 0) {
+        if (ray(b, c, u, hit) < 0) {
             return null;
         }
         int side = (int) hit[1];
         double[] d = unit(b[side], b[(side + 1) % b.length]);
-        double[] v = {d[1], -d[0]}; // out of b (counter-clockwise: b's inside is on the left)
-        if (v[0] * u[0] + v[1] * u[1] < Math.cos(Math.toRadians(STRAIGHT))) {
-            return null;
+        if (keepSquare && square(u, d)) {
+            return u;
         }
-        return wallsReach(a, along(a, b, k, v, tol, walls), v, Double.POSITIVE_INFINITY);
+        double[] v = {d[1], -d[0]}; // out of b (counter-clockwise: b's inside is on the left)
+        return v[0] * u[0] + v[1] * u[1] >= Math.cos(Math.toRadians(STRAIGHT)) ? v : null;
     }
 
     /**
