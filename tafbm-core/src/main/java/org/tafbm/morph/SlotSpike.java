@@ -357,6 +357,10 @@ final class SlotSpike {
         }
     }
 
+    /** A mouth's P on b's side {@code side} ({@link Search#mouthOnB}). */
+    private record MouthOnB(int side, Coordinate p) {
+    }
+
     /** Where a bent slot's spike turns, C, and the vertices of a where its walls turn (left, then right). */
     private record Bend(Coordinate c, int left, int right) {
     }
@@ -891,15 +895,22 @@ final class SlotSpike {
 
         /** Whether the run's spike from the middle of its mouth could be a slot's ({@link #slot}'s tests). */
         private boolean fromMouthMiddle(int first, int count, Coordinate x1, Coordinate x2, double mouth) {
-            Coordinate middle = new Coordinate((x1.x + x2.x) / 2, (x1.y + x2.y) / 2);
-            int side = sideOf(b, middle);
-            Coordinate p = project(b[side], b[(side + 1) % b.length], middle);
+            MouthOnB on = mouthOnB(x1, x2);
+            int side = on.side();
+            Coordinate p = on.p();
             if (p.distance(b[side]) <= tol || p.distance(b[(side + 1) % b.length]) <= tol) {
                 return false;
             }
             int end = deepestSide(first, count, p);
             Coordinate t = mid(a[end], a[(end + 1) % n]);
             return p.distance(t) > mouth && !blocked(p, t);
+        }
+
+        /** The side of b nearest the middle of the mouth from x1 to x2, and P: the point of that side nearest it. */
+        private MouthOnB mouthOnB(Coordinate x1, Coordinate x2) {
+            Coordinate middle = mid(x1, x2);
+            int side = sideOf(b, middle);
+            return new MouthOnB(side, project(b[side], b[(side + 1) % b.length], middle));
         }
 
         /** The side of the run (count vertices from first) whose middle lies farthest from p, the first so far. */
@@ -938,9 +949,9 @@ final class SlotSpike {
             int m2 = (last + 1) % n;
             Coordinate x1 = crossing(a[m1], a[first]);
             Coordinate x2 = crossing(a[m2], a[last]);
-            Coordinate middle = new Coordinate((x1.x + x2.x) / 2, (x1.y + x2.y) / 2);
-            int side = sideOf(b, middle);
-            Coordinate p = project(b[side], b[(side + 1) % b.length], middle);
+            MouthOnB on = mouthOnB(x1, x2);
+            int side = on.side();
+            Coordinate p = on.p();
             int corner = mouthCorner(part);
             if (corner >= 0) {
                 // b's mouth bends at one corner (a V): the spike starts there, so b's sides beside it keep a's walls
@@ -951,7 +962,7 @@ final class SlotSpike {
             }
             // the end wall: the side between inner vertices whose middle lies deepest from the mouth
             int end = deepestSide(first, count, p);
-            Coordinate t = new Coordinate((a[end].x + a[(end + 1) % n].x) / 2, (a[end].y + a[(end + 1) % n].y) / 2);
+            Coordinate t = mid(a[end], a[(end + 1) % n]);
             double length = p.distance(t);
             double width = part.area / length;
             if (!(length > ASPECT * width) || !(length > MOUTH * x1.distance(x2)) || !part.covers(f, p, t)) {
