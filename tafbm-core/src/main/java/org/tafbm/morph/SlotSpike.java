@@ -4,7 +4,9 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Comparator;
 import java.util.List;
+import java.util.stream.IntStream;
 import org.locationtech.jts.algorithm.Distance;
+import org.locationtech.jts.algorithm.Orientation;
 import org.locationtech.jts.algorithm.PointLocator;
 import org.locationtech.jts.algorithm.RayCrossingCounter;
 import org.locationtech.jts.algorithm.RobustLineIntersector;
@@ -803,8 +805,7 @@ final class SlotSpike {
          */
         private boolean anyRunSlot(boolean[] pocket) {
             boolean[] off = offA();
-            int[] corners = java.util.stream.IntStream.range(0, b.length).filter(k -> off[k] && !deep(b[k]))
-                    .toArray();
+            int[] corners = IntStream.range(0, b.length).filter(k -> off[k] && !deep(b[k])).toArray();
             boolean[] runs = new boolean[n];
             for (int i = 0; i < n; i++) {
                 // a vertex just off the slot's side of b may still be within tol of a part that its rounding puts
@@ -1282,8 +1283,7 @@ final class SlotSpike {
     private static boolean anyReflexOffB(Coordinate[] a, boolean[] offB) {
         int n = a.length;
         for (int i = 0; i < n; i++) {
-            if (offB[i] && org.locationtech.jts.algorithm.Orientation.index(a[(i - 1 + n) % n], a[i], a[(i + 1) % n])
-                    == org.locationtech.jts.algorithm.Orientation.CLOCKWISE) {
+            if (offB[i] && Orientation.index(a[(i - 1 + n) % n], a[i], a[(i + 1) % n]) == Orientation.CLOCKWISE) {
                 return true;
             }
         }
@@ -1406,10 +1406,10 @@ final class SlotSpike {
         for (int i = 0; i + 1 < ca.length; i++) {
             Coordinate s = ca[i];
             Coordinate e = ca[i + 1];
-            int o1 = org.locationtech.jts.algorithm.Orientation.index(p, t, s);
-            int o2 = org.locationtech.jts.algorithm.Orientation.index(p, t, e);
-            int o3 = org.locationtech.jts.algorithm.Orientation.index(s, e, p);
-            int o4 = org.locationtech.jts.algorithm.Orientation.index(s, e, t);
+            int o1 = Orientation.index(p, t, s);
+            int o2 = Orientation.index(p, t, e);
+            int o3 = Orientation.index(s, e, p);
+            int o4 = Orientation.index(s, e, t);
             if (o1 * o2 < 0 && o3 * o4 < 0) {
                 return false;
             }
