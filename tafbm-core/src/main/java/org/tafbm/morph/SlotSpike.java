@@ -447,11 +447,26 @@ final class SlotSpike {
         return most;
     }
 
-    /** How many parts each leg of a spike is cut into for the points tested against {@link #DEEP}. */
+    /** How many parts each leg of a spike is cut into for the points tested against {@link #DEEP} (a power of 2). */
     private static final int SAMPLES = 8;
 
-    /** The sample points' numbers, the middle first (where a spike across a wall is most likely far off). */
-    private static final int[] SAMPLED = {4, 2, 6, 1, 3, 5, 7};
+    /**
+     * The sample points' numbers (1 to {@link #SAMPLES} − 1) in the order of halving: the middle first (where a
+     * spike across a wall is most likely far off), then the quarters, and so on ({4, 2, 6, 1, 3, 5, 7} for 8).
+     */
+    private static final int[] SAMPLED = halvings(SAMPLES);
+
+    /** The numbers 1 to n − 1 (n a power of 2) in the order of halving: n / 2, then n / 4, 3n / 4, and so on. */
+    private static int[] halvings(int n) {
+        int[] order = new int[n - 1];
+        int k = 0;
+        for (int step = n / 2; step >= 1; step /= 2) {
+            for (int j = step; j < n; j += 2 * step) {
+                order[k++] = j;
+            }
+        }
+        return order;
+    }
 
     /** The end wall k's candidate slots, made from the rings alone (each still to be tested in its part). */
     private record EndWall(Slot straight, Slot square, Slot bent, List<Slot> turned) {
@@ -503,8 +518,10 @@ final class SlotSpike {
         }
 
         /**
-         * Whether the part's covering covers the line: false at once where a point of it lies {@link #DEEP} × the
-         * tolerance from the part (then the covering cannot cover it), else the covering is asked.
+         * Whether the part's covering covers the line. Where the shortcuts apply ({@link Search#floating}): false at
+         * once where a sample point of it lies {@link #DEEP} × the tolerance from the part (then the covering cannot
+         * cover it), true at once where each of its legs lies within tol / 4 of the part ({@link #inside}: then the
+         * covering covers it); else, and always without the shortcuts, the covering is asked.
          */
         boolean covers(GeometryFactory f, Coordinate... line) {
             if (!shortcuts) {
@@ -794,14 +811,16 @@ final class SlotSpike {
         }
 
         /**
-         * Whether some run of a's vertices off b's ring, each in the slot's side of b or within {@link #DEEP} × tol
-         * of b's ring, could be what {@link #slot} accepts in a part. A part's inner vertices (off b's ring, within
+         * Whether some run of a's vertices off b's ring, each in the slot's side of b (inside b's ring for a's shell,
+         * outside it for a's hole: in b's material either way) or within {@link #DEEP} × tol of b's ring, could be
+         * what {@link #slot} accepts in a part. A part's inner vertices (off b's ring, within
          * tol of the part) are such vertices, as the part lies on that side of b up to the rounding of the overlay's
          * nodes, so its one run of them is a run of these, 2 to n − 2 long; its mouth x1, x2 and its spike's end
          * T from P (the deepest middle of its sides) depend on the run and P alone, P is either the mouth's middle
          * on b's side (not at its ends) or the one corner of b off a's ring on the part (which is no corner
-         * {@link #deep} in a), the spike must be longer than {@value #MOUTH} × the mouth, and it must run inside
-         * the part. Tested for every such run and every P it may have.
+         * {@link #deep}: not inside a's shell, nor outside a's hole), the spike must be longer than
+         * {@value #MOUTH} × the mouth, and it must run inside the part. Tested for every such run and every P it
+         * may have.
          */
         private boolean anyRunSlot(boolean[] pocket) {
             boolean[] off = offA();
@@ -857,9 +876,10 @@ final class SlotSpike {
 
         /**
          * Whether a part that comes within tol of a's vertex i has its neighbour j in its run, too: both lie in b's
-         * material, their side keeps {@link #DEEP} × tol from b's ring (so the strip beside it outside a lies in one
-         * part, which reaches both) and no side of a but i's own comes that near i (so the points within tol of i
-         * outside a are one wedge, of that strip's part). Then no run of a part's vertices ends at i before j.
+         * material (inside b's shell; for holes outside b's hole), their side keeps {@link #DEEP} × tol from b's ring
+         * (so the strip beside it in the difference, outside a's shell or inside a's hole, lies in one part, which
+         * reaches both) and no side of a but i's own comes that near i (so the points within tol of i in the
+         * difference are one wedge, of that strip's part). Then no run of a part's vertices ends at i before j.
          */
         private boolean joined(boolean[] pocket, int j, int i) {
             if (!pocket[j]) {
@@ -1121,10 +1141,10 @@ final class SlotSpike {
 
         /**
          * The longest slot inside this part found from its end wall, or null: a side k of a between two walls that
-         * run back from it in opposite directions (within {@link #WALLS}), whose centre line meets b's ring at P
-         * before the walls end; the walls are a's vertices from k back and from k + 1 on until they pass P's line
-         * across the slot (the part that b cuts off is the slot, though the rest of the part may run on along a's
-         * other sides).
+         * run back from it in opposite directions (within the search's walls: {@link #STRAIGHT} for a shell,
+         * {@link #WALLS} for a hole), whose centre line meets b's ring at P before the walls end; the walls are
+         * a's vertices from k back and from k + 1 on until they pass P's line across the slot (the part that b cuts
+         * off is the slot, though the rest of the part may run on along a's other sides).
          */
         Slot byEndWall(Part part) {
             Slot best = null;
