@@ -4,7 +4,9 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Comparator;
 import java.util.List;
+import java.util.stream.IntStream;
 import org.locationtech.jts.algorithm.Distance;
+import org.locationtech.jts.algorithm.Orientation;
 import org.locationtech.jts.algorithm.PointLocator;
 import org.locationtech.jts.algorithm.RayCrossingCounter;
 import org.locationtech.jts.algorithm.RobustLineIntersector;
@@ -357,6 +359,10 @@ final class SlotSpike {
         }
     }
 
+    /** A mouth's P on b's side {@code side} ({@link Search#mouthOnB}). */
+    private record MouthOnB(int side, Coordinate p) {
+    }
+
     /** Where a bent slot's spike turns, C, and the vertices of a where its walls turn (left, then right). */
     private record Bend(Coordinate c, int left, int right) {
     }
@@ -410,6 +416,7 @@ final class SlotSpike {
         if (pocket == null) {
             return null; // no two neighbouring vertices of a inside the slot's side of b: no slot (and no overlay)
         }
+        s.candidates();
         if (!s.mayFind(pocket) && s.floating) {
             return null; // no candidate of any part could run inside it: no slot (and no overlay)
         }
@@ -440,11 +447,26 @@ final class SlotSpike {
         return most;
     }
 
-    /** How many parts each leg of a spike is cut into for the points tested against {@link #DEEP}. */
+    /** How many parts each leg of a spike is cut into for the points tested against {@link #DEEP} (a power of 2). */
     private static final int SAMPLES = 8;
 
-    /** The sample points' numbers, the middle first (where a spike across a wall is most likely far off). */
-    private static final int[] SAMPLED = {4, 2, 6, 1, 3, 5, 7};
+    /**
+     * The sample points' numbers (1 to {@link #SAMPLES} − 1) in the order of halving: the middle first (where a
+     * spike across a wall is most likely far off), then the quarters, and so on ({4, 2, 6, 1, 3, 5, 7} for 8).
+     */
+    private static final int[] SAMPLED = halvings(SAMPLES);
+
+    /** The numbers 1 to n − 1 (n a power of 2) in the order of halving: n / 2, then n / 4, 3n / 4, and so on. */
+    private static int[] halvings(int n) {
+        int[] order = new int[n - 1];
+        int k = 0;
+        for (int step = n / 2; step >= 1; step /= 2) {
+            for (int j = step; j < n; j += 2 * step) {
+                order[k++] = j;
+            }
+        }
+        return order;
+    }
 
     /** The end wall k's candidate slots, made from the rings alone (each still to be tested in its part). */
     private record EndWall(Slot straight, Slot square, Slot bent, List<Slot> turned) {
@@ -496,8 +518,10 @@ final class SlotSpike {
         }
 
         /**
-         * Whether the part's covering covers the line: false at once where a point of it lies {@link #DEEP} × the
-         * tolerance from the part (then the covering cannot cover it), else the covering is asked.
+         * Whether the part's covering covers the line. Where the shortcuts apply ({@link Search#floating}): false at
+         * once where a sample point of it lies {@link #DEEP} × the tolerance from the part (then the covering cannot
+         * cover it), true at once where each of its legs lies within tol / 4 of the part ({@link #inside}: then the
+         * covering covers it); else, and always without the shortcuts, the covering is asked.
          */
         boolean covers(GeometryFactory f, Coordinate... line) {
             if (!shortcuts) {
@@ -635,26 +659,34 @@ final class SlotSpike {
         }
 
         /**
-         * Whether a candidate of some part of the difference could pass that part's tests; the end walls' and ragged
-         * ends' candidates are kept for them. Every slot {@link #slot} or {@link #byEndWall} returns is such a
-         * candidate whose spike the part's covering covers, and a spike with a point {@link #DEEP} × tol inside the
-         * ring the difference takes away (a's for a shell, b's for a hole) or outside the one it is taken from is
-         * not covered by any part's covering: false only where neither search of any part can find a slot.
+         * Makes the end walls' and ragged ends' candidates, from the rings alone, for {@link #mayFind} and
+         * {@link #byEndWall}: called once by {@link SlotSpike#search} (after its cheaper early exits, before either).
          */
-        boolean mayFind(boolean[] pocket) {
+        void candidates() {
             endWalls = new EndWall[n];
-            boolean may = false;
             for (int k = 0; k < n; k++) {
-                EndWall e = endWall(k);
-                endWalls[k] = e;
-                may = may || e != null && (mayRun(e.straight()) || mayRun(e.square()) || mayRun(e.bent())
-                        || e.turned().stream().anyMatch(this::mayRun));
+                endWalls[k] = endWall(k);
             }
             if (walls < WALLS) {
                 ragged = raggedCandidates();
-                may = may || ragged.stream().anyMatch(r -> mayRun(r.slot()));
             }
-            return may || anyRunSlot(pocket);
+        }
+
+        /**
+         * Whether a candidate of some part of the difference could pass that part's tests ({@link #candidates} made
+         * first). Every slot {@link #slot} or {@link #byEndWall} returns is such a candidate whose spike the part's
+         * covering covers, and a spike with a point {@link #DEEP} × tol inside the ring the difference takes away
+         * (a's for a shell, b's for a hole) or outside the one it is taken from is not covered by any part's
+         * covering: false only where neither search of any part can find a slot.
+         */
+        boolean mayFind(boolean[] pocket) {
+            for (EndWall e : endWalls) {
+                if (e != null && (mayRun(e.straight()) || mayRun(e.square()) || mayRun(e.bent())
+                        || e.turned().stream().anyMatch(this::mayRun))) {
+                    return true;
+                }
+            }
+            return ragged.stream().anyMatch(r -> mayRun(r.slot())) || anyRunSlot(pocket);
         }
 
         private boolean mayRun(Slot s) {
@@ -688,8 +720,11 @@ final class SlotSpike {
         }
 
         /**
-         * {@link SlotSpike#wallBeside} from the sides' lengths and directions made once (the same values: a side's
-         * length and direction do not depend on which way along it they are asked, hypot ignoring signs).
+         * The direction (along the ring) of the first side of a from vertex {@code from} (step −1: the side arriving
+         * there, +1: the side leaving it) that is not a jog shorter than {@code jog}, looking past up to
+         * {@value #JOGS} jogs: the wall beside an end wall whose corners jog. From the sides' lengths and
+         * directions made once (a side's length and direction do not depend on which way along it they are asked,
+         * hypot ignoring signs).
          */
         private double[] wallBeside(int from, int step, double jog) {
             // the neighbours by a wrap instead of ((i + step) % n + n) % n: the same index, no integer division
@@ -776,19 +811,20 @@ final class SlotSpike {
         }
 
         /**
-         * Whether some run of a's vertices off b's ring, each in the slot's side of b or within {@link #DEEP} × tol
-         * of b's ring, could be what {@link #slot} accepts in a part. A part's inner vertices (off b's ring, within
+         * Whether some run of a's vertices off b's ring, each in the slot's side of b (inside b's ring for a's shell,
+         * outside it for a's hole: in b's material either way) or within {@link #DEEP} × tol of b's ring, could be
+         * what {@link #slot} accepts in a part. A part's inner vertices (off b's ring, within
          * tol of the part) are such vertices, as the part lies on that side of b up to the rounding of the overlay's
          * nodes, so its one run of them is a run of these, 2 to n − 2 long; its mouth x1, x2 and its spike's end
          * T from P (the deepest middle of its sides) depend on the run and P alone, P is either the mouth's middle
          * on b's side (not at its ends) or the one corner of b off a's ring on the part (which is no corner
-         * {@link #deep} in a), the spike must be longer than {@value #MOUTH} × the mouth, and it must run inside
-         * the part. Tested for every such run and every P it may have.
+         * {@link #deep}: not inside a's shell, nor outside a's hole), the spike must be longer than
+         * {@value #MOUTH} × the mouth, and it must run inside the part. Tested for every such run and every P it
+         * may have.
          */
         private boolean anyRunSlot(boolean[] pocket) {
             boolean[] off = offA();
-            int[] corners = java.util.stream.IntStream.range(0, b.length).filter(k -> off[k] && !deep(b[k]))
-                    .toArray();
+            int[] corners = IntStream.range(0, b.length).filter(k -> off[k] && !deep(b[k])).toArray();
             boolean[] runs = new boolean[n];
             for (int i = 0; i < n; i++) {
                 // a vertex just off the slot's side of b may still be within tol of a part that its rounding puts
@@ -840,9 +876,10 @@ final class SlotSpike {
 
         /**
          * Whether a part that comes within tol of a's vertex i has its neighbour j in its run, too: both lie in b's
-         * material, their side keeps {@link #DEEP} × tol from b's ring (so the strip beside it outside a lies in one
-         * part, which reaches both) and no side of a but i's own comes that near i (so the points within tol of i
-         * outside a are one wedge, of that strip's part). Then no run of a part's vertices ends at i before j.
+         * material (inside b's shell; for holes outside b's hole), their side keeps {@link #DEEP} × tol from b's ring
+         * (so the strip beside it in the difference, outside a's shell or inside a's hole, lies in one part, which
+         * reaches both) and no side of a but i's own comes that near i (so the points within tol of i in the
+         * difference are one wedge, of that strip's part). Then no run of a part's vertices ends at i before j.
          */
         private boolean joined(boolean[] pocket, int j, int i) {
             if (!pocket[j]) {
@@ -879,15 +916,22 @@ final class SlotSpike {
 
         /** Whether the run's spike from the middle of its mouth could be a slot's ({@link #slot}'s tests). */
         private boolean fromMouthMiddle(int first, int count, Coordinate x1, Coordinate x2, double mouth) {
-            Coordinate middle = new Coordinate((x1.x + x2.x) / 2, (x1.y + x2.y) / 2);
-            int side = sideOf(b, middle);
-            Coordinate p = project(b[side], b[(side + 1) % b.length], middle);
+            MouthOnB on = mouthOnB(x1, x2);
+            int side = on.side();
+            Coordinate p = on.p();
             if (p.distance(b[side]) <= tol || p.distance(b[(side + 1) % b.length]) <= tol) {
                 return false;
             }
             int end = deepestSide(first, count, p);
             Coordinate t = mid(a[end], a[(end + 1) % n]);
             return p.distance(t) > mouth && !blocked(p, t);
+        }
+
+        /** The side of b nearest the middle of the mouth from x1 to x2, and P: the point of that side nearest it. */
+        private MouthOnB mouthOnB(Coordinate x1, Coordinate x2) {
+            Coordinate middle = mid(x1, x2);
+            int side = sideOf(b, middle);
+            return new MouthOnB(side, project(b[side], b[(side + 1) % b.length], middle));
         }
 
         /** The side of the run (count vertices from first) whose middle lies farthest from p, the first so far. */
@@ -926,9 +970,9 @@ final class SlotSpike {
             int m2 = (last + 1) % n;
             Coordinate x1 = crossing(a[m1], a[first]);
             Coordinate x2 = crossing(a[m2], a[last]);
-            Coordinate middle = new Coordinate((x1.x + x2.x) / 2, (x1.y + x2.y) / 2);
-            int side = sideOf(b, middle);
-            Coordinate p = project(b[side], b[(side + 1) % b.length], middle);
+            MouthOnB on = mouthOnB(x1, x2);
+            int side = on.side();
+            Coordinate p = on.p();
             int corner = mouthCorner(part);
             if (corner >= 0) {
                 // b's mouth bends at one corner (a V): the spike starts there, so b's sides beside it keep a's walls
@@ -939,7 +983,7 @@ final class SlotSpike {
             }
             // the end wall: the side between inner vertices whose middle lies deepest from the mouth
             int end = deepestSide(first, count, p);
-            Coordinate t = new Coordinate((a[end].x + a[(end + 1) % n].x) / 2, (a[end].y + a[(end + 1) % n].y) / 2);
+            Coordinate t = mid(a[end], a[(end + 1) % n]);
             double length = p.distance(t);
             double width = part.area / length;
             if (!(length > ASPECT * width) || !(length > MOUTH * x1.distance(x2)) || !part.covers(f, p, t)) {
@@ -1026,7 +1070,7 @@ final class SlotSpike {
             if (walls < WALLS) {
                 Slot square = squareToB(a, b, k, u, tol, walls);
                 square = square != null && clearOf(ca, square.p(), square.t()) ? square : null;
-                Slot bent = bent(a, b, ca, k, u, tol, walls);
+                Slot bent = bent(k, u);
                 return straight == null && square == null && bent == null ? null
                         : new EndWall(straight, square, bent, List.of());
             }
@@ -1043,11 +1087,64 @@ final class SlotSpike {
         }
 
         /**
+         * The slot with end wall k of a shell's notch that bends once on its way in, or null: its walls run back from
+         * the end wall along u (within the search's walls, through jogs) to corners where both turn the same way,
+         * onto an outer leg whose walls are parallel (within them) and run to b's ring. The spike runs from T along
+         * the inner leg's centre line to C, where that meets the outer leg's centre line, and on along it to P on b's
+         * ring; the outer leg's line is square to b's side there (within {@link #SQUARE}, else turned square if
+         * within {@link #STRAIGHT}, the inner leg's turned with it, so the spike keeps a's angle at the bend). C is
+         * matched to the walls' corners. The spike (still to be tested to run inside the part) must be longer than
+         * {@value #ASPECT} × the wider leg's width.
+         */
+        private Slot bent(int k, double[] u) {
+            int k1 = (k + 1) % n;
+            Coordinate t = mid(a[k], a[k1]);
+            double jog = a[k].distance(a[k1]) / 4;
+            int cl = wallEnd(a, k, -1, t, u, Double.POSITIVE_INFINITY, jog, walls);
+            int cr = wallEnd(a, k1, 1, t, u, Double.POSITIVE_INFINITY, jog, walls);
+            if (cl < 0 || cr < 0 || cl == cr) {
+                return null;
+            }
+            double[] l1 = wallBeside(cl, -1, jog);
+            double[] r1 = wallBeside(cr, 1, jog);
+            if (-l1[0] * r1[0] - l1[1] * r1[1] < Math.cos(Math.toRadians(walls))) {
+                return null; // the outer leg's walls (both run towards the mouth) are not parallel
+            }
+            double[] u1 = unit(new Coordinate(0, 0), new Coordinate(r1[0] - l1[0], r1[1] - l1[1]));
+            double[] v1 = squareTo(b, centre(a[cl], a[cr], t, u, u1), u1);
+            if (v1 == null) {
+                return null;
+            }
+            // the inner leg's line turned as the outer one was, so the spike's angle at C is a's
+            double cos = u1[0] * v1[0] + u1[1] * v1[1];
+            double sin = u1[0] * v1[1] - u1[1] * v1[0];
+            double[] v = {u[0] * cos - u[1] * sin, u[0] * sin + u[1] * cos};
+            Coordinate c = centre(a[cl], a[cr], t, v, v1);
+            double[] hit = {Double.POSITIVE_INFINITY, -1};
+            if (c == null || (c.x - t.x) * v[0] + (c.y - t.y) * v[1] <= 0 || ray(b, c, v1, hit) < 0) {
+                return null;
+            }
+            int side = (int) hit[1];
+            Coordinate p = new Coordinate(c.x + hit[0] * v1[0], c.y + hit[0] * v1[1]);
+            int left = wallEnd(a, cl, -1, c, v1, hit[0], jog, walls);
+            int right = wallEnd(a, cr, 1, c, v1, hit[0], jog, walls);
+            double inner = c.distance(t);
+            double width = 2 * Math.max(Math.max(halfWidth(a, cl, k, t, v, inner), halfWidth(a, k1, cr, t, v, inner)),
+                    Math.max(halfWidth(a, left, cl, c, v1, hit[0]), halfWidth(a, cr, right, c, v1, hit[0])));
+            if (left < 0 || right < 0 || left == right || !(inner + hit[0] > ASPECT * width)
+                    || p.distance(b[side]) <= tol || p.distance(b[(side + 1) % b.length]) <= tol
+                    || !clearOf(ca, p, c) || !clearOf(ca, c, t)) {
+                return null;
+            }
+            return new Slot(side, p, t, left, k, right, false, new Bend(c, cl, cr));
+        }
+
+        /**
          * The longest slot inside this part found from its end wall, or null: a side k of a between two walls that
-         * run back from it in opposite directions (within {@link #WALLS}), whose centre line meets b's ring at P
-         * before the walls end; the walls are a's vertices from k back and from k + 1 on until they pass P's line
-         * across the slot (the part that b cuts off is the slot, though the rest of the part may run on along a's
-         * other sides).
+         * run back from it in opposite directions (within the search's walls: {@link #STRAIGHT} for a shell,
+         * {@link #WALLS} for a hole), whose centre line meets b's ring at P before the walls end; the walls are
+         * a's vertices from k back and from k + 1 on until they pass P's line across the slot (the part that b cuts
+         * off is the slot, though the rest of the part may run on along a's other sides).
          */
         Slot byEndWall(Part part) {
             Slot best = null;
@@ -1118,7 +1215,7 @@ final class SlotSpike {
          * order of k and m. The walls beside it (past jogs) run back to b's ring each within {@value #LOOSE}° of
          * square to b's side there, one within {@value #STRAIGHT}° (a's notch with walls a few degrees off
          * parallel, 417551092); the spike runs from the chain's middle T, square to b's side; T is matched to k. A
-         * wall that runs on far along b's side past the mouth ({@link #wallsEndAtMouth}) is not a slot's.
+         * wall that runs on far along b's side past the mouth ({@link #wallsReach}) is not a slot's.
          */
         private List<Ragged> raggedCandidates() {
             List<Ragged> found = new ArrayList<>();
@@ -1162,7 +1259,7 @@ final class SlotSpike {
                     if (Math.min(l, r) < cosLoose || Math.max(l, r) < Math.cos(Math.toRadians(STRAIGHT))) {
                         continue;
                     }
-                    Slot c = wallsEndAtMouth(a, wallsReach(a, along(a, b, k, k2, v, tol, LOOSE), v), v, span / 4);
+                    Slot c = wallsReach(a, along(a, b, k, k2, v, tol, LOOSE), v, span / 4);
                     if (c != null && clearOf(ca, c.p(), c.t())) {
                         found.add(new Ragged(k, m, c));
                     }
@@ -1206,8 +1303,7 @@ final class SlotSpike {
     private static boolean anyReflexOffB(Coordinate[] a, boolean[] offB) {
         int n = a.length;
         for (int i = 0; i < n; i++) {
-            if (offB[i] && org.locationtech.jts.algorithm.Orientation.index(a[(i - 1 + n) % n], a[i], a[(i + 1) % n])
-                    == org.locationtech.jts.algorithm.Orientation.CLOCKWISE) {
+            if (offB[i] && Orientation.index(a[(i - 1 + n) % n], a[i], a[(i + 1) % n]) == Orientation.CLOCKWISE) {
                 return true;
             }
         }
@@ -1330,33 +1426,15 @@ final class SlotSpike {
         for (int i = 0; i + 1 < ca.length; i++) {
             Coordinate s = ca[i];
             Coordinate e = ca[i + 1];
-            int o1 = org.locationtech.jts.algorithm.Orientation.index(p, t, s);
-            int o2 = org.locationtech.jts.algorithm.Orientation.index(p, t, e);
-            int o3 = org.locationtech.jts.algorithm.Orientation.index(s, e, p);
-            int o4 = org.locationtech.jts.algorithm.Orientation.index(s, e, t);
+            int o1 = Orientation.index(p, t, s);
+            int o2 = Orientation.index(p, t, e);
+            int o3 = Orientation.index(s, e, p);
+            int o4 = Orientation.index(s, e, t);
             if (o1 * o2 < 0 && o3 * o4 < 0) {
                 return false;
             }
         }
         return true;
-    }
-
-    /**
-     * The slot, or null when a wall's vertex past the mouth lies farther than {@code beyond} past it: a wall that
-     * runs on along b's next side, whose vertex past the mouth is far along that side (matched to P it would pull
-     * b's corner along; matched to its vertex short of the mouth instead, the jogs there fold against b's side).
-     */
-    private static Slot wallsEndAtMouth(Coordinate[] a, Slot s, double[] v, double beyond) {
-        if (s == null) {
-            return null;
-        }
-        double mouth = (s.p().x - s.t().x) * v[0] + (s.p().y - s.t().y) * v[1];
-        for (int i : new int[] {s.mouthStart(), s.mouthEnd()}) {
-            if ((a[i].x - s.t().x) * v[0] + (a[i].y - s.t().y) * v[1] > mouth + beyond) {
-                return null;
-            }
-        }
-        return s;
     }
 
     /** The most sides a ragged end wall ({@link Search#raggedCandidates}) may have. */
@@ -1368,83 +1446,8 @@ final class SlotSpike {
      */
     static final double LOOSE = 8;
 
-    /**
-     * The direction (along the ring) of the first side of a from vertex {@code from} (step −1: the side arriving
-     * there, +1: the side leaving it) that is not a jog shorter than {@code jog}, looking past up to
-     * {@value #JOGS} jogs: the wall beside an end wall whose corners jog.
-     */
-    private static double[] wallBeside(Coordinate[] a, int from, int step, double jog) {
-        int n = a.length;
-        int i = from;
-        for (int s = 0; s < JOGS; s++) {
-            int j = ((i + step) % n + n) % n;
-            if (a[i].distance(a[j]) >= jog) {
-                break;
-            }
-            i = j;
-        }
-        int j = ((i + step) % n + n) % n;
-        return step < 0 ? unit(a[j], a[i]) : unit(a[i], a[j]);
-    }
-
-    /** How many jogs at an end wall's corner {@link #wallBeside} looks past. */
+    /** How many jogs at an end wall's corner {@link Search#wallBeside} looks past. */
     static final int JOGS = 3;
-
-
-    /**
-     * The slot with end wall k of a shell's notch that bends once on its way in, or null: its walls run back from
-     * the end wall along u (within {@code walls}, through jogs) to corners where both turn the same way, onto an
-     * outer leg whose walls are parallel (within {@code walls}) and run to b's ring. The spike runs from T along
-     * the inner leg's centre line to C, where that meets the outer leg's centre line, and on along it to P on b's
-     * ring; the outer leg's line is square to b's side there (within {@link #SQUARE}, else turned square if
-     * within {@link #STRAIGHT}, the inner leg's turned with it, so the spike keeps a's angle at the bend). C is
-     * matched to the walls' corners. The spike (still to be tested to run inside the part) must be longer than
-     * {@value #ASPECT} × the wider leg's width.
-     */
-    private static Slot bent(Coordinate[] a, Coordinate[] b, Coordinate[] ca, int k, double[] u, double tol,
-            double walls) {
-        int n = a.length;
-        int k1 = (k + 1) % n;
-        Coordinate t = mid(a[k], a[k1]);
-        double jog = a[k].distance(a[k1]) / 4;
-        int cl = wallEnd(a, k, -1, t, u, Double.POSITIVE_INFINITY, jog, walls);
-        int cr = wallEnd(a, k1, 1, t, u, Double.POSITIVE_INFINITY, jog, walls);
-        if (cl < 0 || cr < 0 || cl == cr) {
-            return null;
-        }
-        double[] l1 = wallBeside(a, cl, -1, jog);
-        double[] r1 = wallBeside(a, cr, 1, jog);
-        if (-l1[0] * r1[0] - l1[1] * r1[1] < Math.cos(Math.toRadians(walls))) {
-            return null; // the outer leg's walls (both run towards the mouth) are not parallel
-        }
-        double[] u1 = unit(new Coordinate(0, 0), new Coordinate(r1[0] - l1[0], r1[1] - l1[1]));
-        double[] v1 = squareTo(b, centre(a[cl], a[cr], t, u, u1), u1);
-        if (v1 == null) {
-            return null;
-        }
-        // the inner leg's line turned as the outer one was, so the spike's angle at C is a's
-        double cos = u1[0] * v1[0] + u1[1] * v1[1];
-        double sin = u1[0] * v1[1] - u1[1] * v1[0];
-        double[] v = {u[0] * cos - u[1] * sin, u[0] * sin + u[1] * cos};
-        Coordinate c = centre(a[cl], a[cr], t, v, v1);
-        double[] hit = {Double.POSITIVE_INFINITY, -1};
-        if (c == null || (c.x - t.x) * v[0] + (c.y - t.y) * v[1] <= 0 || ray(b, c, v1, hit) < 0) {
-            return null;
-        }
-        int side = (int) hit[1];
-        Coordinate p = new Coordinate(c.x + hit[0] * v1[0], c.y + hit[0] * v1[1]);
-        int left = wallEnd(a, cl, -1, c, v1, hit[0], jog, walls);
-        int right = wallEnd(a, cr, 1, c, v1, hit[0], jog, walls);
-        double inner = c.distance(t);
-        double width = 2 * Math.max(Math.max(halfWidth(a, cl, k, t, v, inner), halfWidth(a, k1, cr, t, v, inner)),
-                Math.max(halfWidth(a, left, cl, c, v1, hit[0]), halfWidth(a, cr, right, c, v1, hit[0])));
-        if (left < 0 || right < 0 || left == right || !(inner + hit[0] > ASPECT * width)
-                || p.distance(b[side]) <= tol || p.distance(b[(side + 1) % b.length]) <= tol
-                || !clearOf(ca, p, c) || !clearOf(ca, c, t)) {
-            return null;
-        }
-        return new Slot(side, p, t, left, k, right, false, new Bend(c, cl, cr));
-    }
 
     /**
      * Where the line from t along u meets the centre line (direction d) between parallel walls through wl and wr,
@@ -1463,17 +1466,7 @@ final class SlotSpike {
      * it and u is not within {@link #SQUARE}; null when it meets no side or is farther from square.
      */
     private static double[] squareTo(Coordinate[] b, Coordinate c, double[] u) {
-        double[] hit = {Double.POSITIVE_INFINITY, -1};
-        if (c == null || ray(b, c, u, hit) < 0) {
-            return null;
-        }
-        int side = (int) hit[1];
-        double[] d = unit(b[side], b[(side + 1) % b.length]);
-        if (square(u, d)) {
-            return u;
-        }
-        double[] v = {d[1], -d[0]}; // out of b (counter-clockwise: b's inside is on the left)
-        return v[0] * u[0] + v[1] * u[1] >= Math.cos(Math.toRadians(STRAIGHT)) ? v : null;
+        return c == null ? null : outOfB(b, c, u, true);
     }
 
     /**
@@ -1481,31 +1474,45 @@ final class SlotSpike {
      * {@link #STRAIGHT} of u), or null.
      */
     private static Slot squareToB(Coordinate[] a, Coordinate[] b, int k, double[] u, double tol, double walls) {
+        double[] v = outOfB(b, mid(a[k], a[(k + 1) % a.length]), u, false);
+        return v == null ? null : wallsReach(a, along(a, b, k, v, tol, walls), v, Double.POSITIVE_INFINITY);
+    }
+
+    /**
+     * The outward normal of the side of b that the ray from c along u meets, if within {@link #STRAIGHT} of u (or u
+     * itself when {@code keepSquare} and u is within {@link #SQUARE} of square to that side); null when the ray
+     * meets no side or the normal is farther from u. (A side met has a finite direction and u a finite one, since
+     * a ray along a NaN direction meets none: the dot product is never NaN.)
+     */
+    private static double[] outOfB(Coordinate[] b, Coordinate c, double[] u, boolean keepSquare) {
         double[] hit = {Double.POSITIVE_INFINITY, -1};
-        ray(b, mid(a[k], a[(k + 1) % a.length]), u, hit);
-        if (hit[1] < 0) {
+        if (ray(b, c, u, hit) < 0) {
             return null;
         }
         int side = (int) hit[1];
         double[] d = unit(b[side], b[(side + 1) % b.length]);
-        double[] v = {d[1], -d[0]}; // out of b (counter-clockwise: b's inside is on the left)
-        if (v[0] * u[0] + v[1] * u[1] < Math.cos(Math.toRadians(STRAIGHT))) {
-            return null;
+        if (keepSquare && square(u, d)) {
+            return u;
         }
-        return wallsReach(a, along(a, b, k, v, tol, walls), v);
+        double[] v = {d[1], -d[0]}; // out of b (counter-clockwise: b's inside is on the left)
+        return v[0] * u[0] + v[1] * u[1] >= Math.cos(Math.toRadians(STRAIGHT)) ? v : null;
     }
 
     /**
-     * The slot, or null when one of its walls ends (turns away) less than half way from its end to its mouth: a step
-     * of a's ring beside a long side, not a slot.
+     * The slot, or null when one of its walls ends (turns away) less than half way from its end to its mouth (a step
+     * of a's ring beside a long side, not a slot), or when a wall's vertex past the mouth lies farther than
+     * {@code beyond} past it (infinity: no such bound): a wall that runs on along b's next side, whose vertex past
+     * the mouth is far along that side (matched to P it would pull b's corner along; matched to its vertex short of
+     * the mouth instead, the jogs there fold against b's side).
      */
-    private static Slot wallsReach(Coordinate[] a, Slot s, double[] v) {
+    private static Slot wallsReach(Coordinate[] a, Slot s, double[] v, double beyond) {
         if (s == null) {
             return null;
         }
         double mouth = (s.p().x - s.t().x) * v[0] + (s.p().y - s.t().y) * v[1];
         for (int i : new int[] {s.mouthStart(), s.mouthEnd()}) {
-            if ((a[i].x - s.t().x) * v[0] + (a[i].y - s.t().y) * v[1] < mouth / 2) {
+            double along = (a[i].x - s.t().x) * v[0] + (a[i].y - s.t().y) * v[1];
+            if (along < mouth / 2 || along > mouth + beyond) {
                 return null;
             }
         }
