@@ -185,6 +185,10 @@ class NoDataLostTest {
 
     @Test
     void anInterruptMidWriteLeavesTheOldFileAndNoTemporaryFile() throws Exception {
+        // a build started in the background without job control (`nohup mvn verify &`) ignores SIGINT, and so do
+        // its children: the JVM then installs no handler for it and Ctrl-C cannot reach the forked run (seen on a
+        // clean-clone run of .ci/run started so: the morph ran to its end, exit 0)
+        Assumptions.assumeFalse(sigintIgnored(), "SIGINT is ignored in this build's processes: it cannot be sent");
         // a pairs file long enough that the forked run is still writing when it is interrupted
         Path pairs = dir.resolve("many.csv");
         List<PairsCsv.Row> rows = Cli.pairRows();
@@ -218,5 +222,19 @@ class NoDataLostTest {
         assertThat(said).contains("interrupted: " + out + " not written");
         assertThat(Files.readAllBytes(out)).isEqualTo(before);
         assertNoTemporaryFiles();
+    }
+
+    /** Whether this process ignores SIGINT (Linux: bit 2 of SigIgn in /proc/self/status), as its children will. */
+    private static boolean sigintIgnored() throws IOException {
+        Path status = Path.of("/proc/self/status");
+        if (!Files.isReadable(status)) {
+            return false;
+        }
+        for (String line : Files.readAllLines(status)) {
+            if (line.startsWith("SigIgn:")) {
+                return (Long.parseUnsignedLong(line.substring("SigIgn:".length()).trim(), 16) & 0x2) != 0;
+            }
+        }
+        return false;
     }
 }
