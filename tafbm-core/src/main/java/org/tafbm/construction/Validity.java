@@ -309,48 +309,16 @@ public final class Validity {
         return x0 > maxx & x1 > maxx | x0 < minx & x1 < minx | y0 > maxy & y1 > maxy | y0 < miny & y1 < miny;
     }
 
-    /**
-     * Whether a closed ring is counter-clockwise and simple, testing only the listed pairs of non-adjacent sides
-     * (flattened side indices: side i runs from r[i] to r[i + 1]) and every pair of adjacent sides; the caller
-     * vouches that no other pair can meet.
-     */
-    public static boolean isSimpleCcwRing(Coordinate[] r, int[] pairs) {
-        int n = r.length - 1;
-        if (n < 3 || !(Rings.signedArea(r) > 0)) {
-            return false;
-        }
-        for (int i = 0; i < n; i++) {
-            if (r[i].equals2D(r[i + 1]) || foldsBack(r[i], r[i + 1], r[i + 2 <= n ? i + 2 : 1])) {
-                return false;
-            }
-        }
-        return !anyPairMeets(r, pairs);
-    }
-
-    /** Whether any listed pair of sides (flattened indices: side i runs from r[i] to r[i + 1]) meets. */
-    private static boolean anyPairMeets(Coordinate[] r, int[] pairs) {
-        for (int k = 0; k < pairs.length; k += 2) {
-            int i = pairs[k];
-            int j = pairs[k + 1];
-            Coordinate p0 = r[i];
-            Coordinate p1 = r[i + 1];
-            if (!outsideBox(Math.min(p0.x, p1.x), Math.min(p0.y, p1.y), Math.max(p0.x, p1.x), Math.max(p0.y, p1.y),
-                    r[j], r[j + 1]) && intersects(p0, p1, r[j], r[j + 1])) {
-                return true;
-            }
-        }
-        return false;
-    }
-
     /** Verdicts of {@link #isSimpleCcwRingInBoxes}. */
     public static final int SIMPLE = 1;
     public static final int NOT_SIMPLE = 0;
     public static final int OUT_OF_BOX = -1;
 
     /**
-     * {@link #isSimpleCcwRing(Coordinate[], int[])} in one pass for a ring of at most {@value #SCAN_LIMIT}
-     * vertices whose vertex v the caller expects in a box, and whose listed pairs (unsigned bytes, flattened side
-     * indices) are those whose boxes meet: {@link #OUT_OF_BOX} when a vertex is outside its box and no test failed
+     * Whether a closed ring is counter-clockwise and simple, in one pass for a ring of at most
+     * {@value #SCAN_LIMIT} vertices whose vertex v the caller expects in a box, testing every pair of adjacent sides
+     * and only the listed pairs of the others (unsigned bytes, flattened side indices: side i runs from r[i] to
+     * r[i + 1]), those whose boxes meet: {@link #OUT_OF_BOX} when a vertex is outside its box and no test failed
      * (then only the full test can say simple), else {@link #SIMPLE} or {@link #NOT_SIMPLE}, the full test's
      * decision ({@link #isSimpleCcwRing(Coordinate[])}: a failed test here fails it as well). Vertex v is in its box
      * when (x − ox, y − oy), rounded as doubles, lies in {minx, miny, maxx, maxy} at {@code 4v} of boxes (made by
