@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Comparator;
 import java.util.List;
+import java.util.function.BooleanSupplier;
 import java.util.stream.IntStream;
 import org.locationtech.jts.algorithm.Distance;
 import org.locationtech.jts.algorithm.Orientation;
@@ -104,7 +105,7 @@ final class SlotSpike {
      */
     static boolean steadier(RingPlan spiked, RingPlan plain, double enough) {
         Coordinate[][] rp = rings(plain); // null: the plain plan has no answer somewhere, its step is infinite
-        double plainStep = rp == null ? Double.POSITIVE_INFINITY : largestStep(rp, Double.POSITIVE_INFINITY);
+        double plainStep = largestStep(rp);
         if (!(plainStep > enough)) {
             return false; // steady enough without a spike: the spiked plan is not evaluated at all
         }
@@ -117,6 +118,61 @@ final class SlotSpike {
         }
         // the spiked plan's steps are measured only until one reaches the plain plan's largest
         return largestStep(rs, plainStep) < plainStep;
+    }
+
+    /**
+     * Whether a spike could be kept over the plain plan at all: {@link #steadier}'s first test, the plain plan's
+     * largest step above {@link #enough}. The search for slots is worth its cost only where this holds; where it
+     * does not, steadier is false whatever spike the search would find, so skipping it changes no plan. Decided
+     * with as little as it needs: each step is at most its vertex bound (as {@link #largestStep} relies on), so
+     * where a part of enough's samples already reaches the largest bound no step exceeds enough; else enough is
+     * measured whole and only the steps whose bound exceeds it are measured, until one does.
+     *
+     * @param a a's ring, open, counter-clockwise (as for {@link #enough})
+     * @param b b's ring, the same
+     */
+    static boolean worthSearching(RingPlan plain, Coordinate[] a, Coordinate[] b, boolean holes) {
+        // first the largest move of a vertex between neighbouring rings, without making them: at least each step's
+        // vertex bound (a vertex lies on the sides at its like-numbered vertex), one root in all (infinite where a
+        // ring is irregular: then no bound holds)
+        double largest = Math.sqrt(plain.largestSquaredMove(STEPS)) * BOUND_SLACK;
+        // enough's samples, vertices first, until a part of them reaches it: no step exceeds enough then
+        Coordinate[] ca = closed(a);
+        Coordinate[] cb = closed(b);
+        double fromA = outside(a, cb, holes, largest, true, 0);
+        if (NEEDED * 0.01 * fromA >= largest) {
+            return false;
+        }
+        double fromB = outside(b, ca, holes, largest, true, 0);
+        if (NEEDED * 0.01 * fromB >= largest) {
+            return false;
+        }
+        fromA = outside(a, cb, holes, largest, false, fromA);
+        if (NEEDED * 0.01 * fromA >= largest) {
+            return false;
+        }
+        fromB = outside(b, ca, holes, largest, false, fromB);
+        double enough = NEEDED * 0.01 * Math.max(fromA, fromB);
+        if (enough >= largest) {
+            return false;
+        }
+        // none stopped early: enough is what enough() measures; the steps are bounded as largestStep does
+        Coordinate[][] rp = rings(plain);
+        if (rp == null) {
+            return true; // the plain plan's step is infinite
+        }
+        int steps = rp.length - 1;
+        double[] bound = new double[steps];
+        for (int k = 0; k < steps; k++) {
+            bound[k] = vertexBound(rp[k], rp[k + 1]) * BOUND_SLACK;
+        }
+        for (int k = 0; k < steps; k++) {
+            if (bound[k] > enough && Math.max(orientedDistance(rp[k], rp[k + 1]),
+                    orientedDistance(rp[k + 1], rp[k])) > enough) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /**
@@ -140,31 +196,57 @@ final class SlotSpike {
      * the least Distance.pointToSegment to its sides what IndexedFacetDistance finds.
      */
     private static double outside(Coordinate[] r, Coordinate[] p, boolean holes) {
+        double never = Double.POSITIVE_INFINITY;
+        return outside(r, p, holes, never, false, outside(r, p, holes, never, true, 0));
+    }
+
+    /**
+     * {@link #outside(Coordinate[], Coordinate[], boolean)} over r's vertices only (the first sample of each side),
+     * or over its other samples only, from {@code most}: the larger of the two is the whole. Each stops early, with
+     * a lesser distance, once {@value #NEEDED} × 0.01 × the largest so far reaches {@code stop}.
+     */
+    private static double outside(Coordinate[] r, Coordinate[] p, boolean holes, double stop, boolean vertices,
+            double most) {
         double perimeter = 0;
         for (int i = 0; i < r.length; i++) {
             perimeter += r[i].distance(r[(i + 1) % r.length]);
         }
         double spacing = perimeter / 128;
-        double most = 0;
+        double largest = most;
         for (int i = 0; i < r.length; i++) {
             Coordinate s = r[i];
             Coordinate e = r[(i + 1) % r.length];
-            int steps = Math.max(1, (int) Math.ceil(s.distance(e) / spacing));
-            for (int k = 0; k < steps; k++) {
+            int steps = vertices ? 1 : Math.max(1, (int) Math.ceil(s.distance(e) / spacing));
+            for (int k = vertices ? 0 : 1; k < steps; k++) {
                 Coordinate q = new Coordinate(s.x + k * (e.x - s.x) / steps, s.y + k * (e.y - s.y) / steps);
                 if ((RayCrossingCounter.locatePointInRing(q, p) == Location.EXTERIOR) != holes) {
-                    most = Math.max(most, distanceToSides(p, q));
+                    largest = Math.max(largest, distanceToSides(p, q));
+                    if (NEEDED * 0.01 * largest >= stop) {
+                        return largest;
+                    }
                 }
             }
         }
-        return most;
+        return largest;
     }
+
+    /** The largest step between the plan's rings at neighbouring g of {@link #STEPS}, as steadier measures it. */
+    static double largestStep(RingPlan plan) {
+        return largestStep(rings(plan));
+    }
+
+    private static double largestStep(Coordinate[][] rings) {
+        return rings == null ? Double.POSITIVE_INFINITY : largestStep(rings, Double.POSITIVE_INFINITY);
+    }
+
+    /** The g of the steps {@link #steadier} measures: 1/100 … 99/100. */
+    private static final double[] STEPS = IntStream.range(1, 100).mapToDouble(k -> k / 100.0).toArray();
 
     /** The plan's rings at g = 1/100 … 99/100, or null where it has none. */
     private static Coordinate[][] rings(RingPlan plan) {
         Coordinate[][] rings = new Coordinate[99][];
         for (int k = 1; k < 100; k++) {
-            rings[k - 1] = plan.at(k / 100.0);
+            rings[k - 1] = plan.at(STEPS[k - 1]);
             if (rings[k - 1] == null) {
                 return null;
             }
@@ -378,7 +460,16 @@ final class SlotSpike {
      * @param b b's ring, the same
      */
     static Spiked of(GeometryFactory f, Coordinate[] a, Coordinate[] b, boolean holes) {
-        Search s = search(f, a, b, holes);
+        return of(f, a, b, holes, () -> true);
+    }
+
+    /**
+     * As {@link #of(GeometryFactory, Coordinate[], Coordinate[], boolean)}, asking {@code wanted} once the rings'
+     * cheapest tests leave a slot possible (before the costly ones): false ends the search with null, as when a
+     * spike could not be kept anyway ({@link #worthSearching}).
+     */
+    static Spiked of(GeometryFactory f, Coordinate[] a, Coordinate[] b, boolean holes, BooleanSupplier wanted) {
+        Search s = search(f, a, b, holes, wanted);
         if (s == null) {
             return null;
         }
@@ -408,6 +499,11 @@ final class SlotSpike {
 
     /** The search, or null when it needs no overlay to say that a has no slot (also for the PlanSplit diagnostic). */
     static Search search(GeometryFactory f, Coordinate[] a, Coordinate[] b, boolean holes) {
+        return search(f, a, b, holes, () -> true);
+    }
+
+    /** As {@link #search(GeometryFactory, Coordinate[], Coordinate[], boolean)}, asking {@code wanted} as of does. */
+    static Search search(GeometryFactory f, Coordinate[] a, Coordinate[] b, boolean holes, BooleanSupplier wanted) {
         if (a.length > MAX_VERTICES || b.length > MAX_VERTICES) {
             return null;
         }
@@ -415,6 +511,9 @@ final class SlotSpike {
         boolean[] pocket = s.pockets();
         if (pocket == null) {
             return null; // no two neighbouring vertices of a inside the slot's side of b: no slot (and no overlay)
+        }
+        if (!wanted.getAsBoolean()) {
+            return null; // a spike found here would not be kept: no candidates, no overlay
         }
         s.candidates();
         if (!s.mayFind(pocket) && s.floating) {

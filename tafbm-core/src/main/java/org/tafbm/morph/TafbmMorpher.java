@@ -165,9 +165,14 @@ public final class TafbmMorpher implements MorphStrategy {
         Coordinate[] shellB = cleaned(cleanB[0], b.getExteriorRing(), "generalized", "shell");
         HoleMatching holes = HoleMatching.of(a, b);
         Gates gates = Gates.of(f, a, b, shellA, shellB, holes);
-        // a's slots that b fills close across their width (SlotSpike); courtyard gates take precedence
-        SlotSpike.Spiked spikes = gates.forced() == null ? SlotSpike.of(f, shellA, shellB, false) : null;
+        // a's slots that b fills close across their width (SlotSpike); courtyard gates take precedence. The search
+        // runs past its cheapest tests only where the plain plan (made then, and reused) is unsteady enough for a
+        // spike to be kept
         RingPlan[] plain = new RingPlan[1];
+        SlotSpike.Spiked spikes = gates.forced() == null ? SlotSpike.of(f, shellA, shellB, false, () -> {
+            plain[0] = ringPlan(shellA, shellB, null, radius, options.angleTolerance(), anchor, centre, frames[0]);
+            return SlotSpike.worthSearching(plain[0], shellA, shellB, false);
+        }) : null;
         ValidityRepair.ShellMatch spiked = spikes == null ? null : spikedShell(shellA, shellB, spikes, radius,
                 anchor, centre, frames[0], f, plain);
         ValidityRepair.ShellMatch shell = spiked != null ? spiked : matchShell(gates, shellA, shellB, plain[0], radius,
@@ -202,7 +207,7 @@ public final class TafbmMorpher implements MorphStrategy {
      * The shell's plan with its slots' spikes, matched with r and δ as given; null when a probe is not simple or it
      * is not steadier than the plain plan ({@link SlotSpike#steadier}).
      *
-     * @param plain set to the plain plan (r, δ, shift, no forced split points) where it is made
+     * @param plain the plain plan (r, δ, shift, no forced split points), made by the slot search
      */
     private ValidityRepair.ShellMatch spikedShell(Coordinate[] shellA, Coordinate[] shellB, SlotSpike.Spiked spikes,
             double radius, Coordinate anchor, Coordinate centre, Coordinate shift, GeometryFactory f,
@@ -210,9 +215,8 @@ public final class TafbmMorpher implements MorphStrategy {
         RingPlan plan = ringPlan(shellA, spikes.ring(), spikes.forced(), radius, options.angleTolerance(), anchor,
                 centre, shift);
         if (!ValidityRepair.probesValid(plan, f)) {
-            return null; // no plain plan needed to say so
+            return null;
         }
-        plain[0] = ringPlan(shellA, shellB, null, radius, options.angleTolerance(), anchor, centre, shift);
         return SlotSpike.steadier(plan, plain[0], SlotSpike.enough(f, shellA, shellB, false))
                 ? new ValidityRepair.ShellMatch(plan, radius, options.angleTolerance(), shift) : null;
     }
@@ -256,7 +260,8 @@ public final class TafbmMorpher implements MorphStrategy {
             Coordinate[] cb = cleaned(holeB, "generalized", "hole " + ij[0]);
             RingPlan plan = ringPlan(ca, cb, null, radius, options.angleTolerance(), null, centre, shift);
             // an arm of a's courtyard that b's does not have closes across its width, as a slot of the shell does
-            SlotSpike.Spiked spikes = SlotSpike.of(f, ca, cb, true);
+            SlotSpike.Spiked spikes = SlotSpike.of(f, ca, cb, true,
+                    () -> SlotSpike.worthSearching(plan, ca, cb, true));
             RingPlan spiked = spikes == null ? null : ringPlan(ca, spikes.ring(), spikes.forced(), radius,
                     options.angleTolerance(), null, centre, shift);
             boolean useSpikes = spiked != null && ValidityRepair.probesValid(spiked, f)

@@ -49,6 +49,10 @@ public final class PlanSplit {
         Gates gates;
         boolean searched;
         boolean pocket;
+        /** Whether the slot search asked for the plain plan's steadiness, and its answer. */
+        boolean asked;
+        boolean worth;
+        RingPlan plain;
         SlotSpike.Spiked spikes;
         ValidityRepair.ShellMatch spiked;
         List<Object[]> candidates = new ArrayList<>();
@@ -132,6 +136,8 @@ public final class PlanSplit {
         int forced = 0;
         int searched = 0;
         int pocket = 0;
+        int asked = 0;
+        int worth = 0;
         int spikes = 0;
         int kept = 0;
         int candidates = 0;
@@ -141,6 +147,8 @@ public final class PlanSplit {
             forced += p.gates.forced() != null ? 1 : 0;
             searched += p.searched ? 1 : 0;
             pocket += p.pocket ? 1 : 0;
+            asked += p.asked ? 1 : 0;
+            worth += p.worth ? 1 : 0;
             spikes += p.spikes != null ? 1 : 0;
             kept += p.spiked != null ? 1 : 0;
             candidates += p.candidates.size();
@@ -148,8 +156,8 @@ public final class PlanSplit {
             holes += p.matched.size();
         }
         System.out.printf("pairs with courtyard slits (no slot search) %d; shells searched (<= %d vertices) %d; "
-                + "reach the overlay %d; with a slot %d; spiked plan kept %d%n", forced, SlotSpike.MAX_VERTICES,
-                searched, pocket, spikes, kept);
+                + "past the pockets %d; worth searching %d; reach the overlay %d; with a slot %d; spiked plan kept %d%n",
+                forced, SlotSpike.MAX_VERTICES, searched, asked, worth, pocket, spikes, kept);
         System.out.printf("matchShell candidates %d (per pair: ", candidates);
         for (int k = 0; k < 64; k++) {
             if (byCount[k] > 0) {
@@ -168,8 +176,13 @@ public final class PlanSplit {
         p.gates = Gates.of(p.f, p.a, p.b, p.shellA, p.shellB, p.holes);
         p.searched = p.gates.forced() == null && p.shellA.length <= SlotSpike.MAX_VERTICES
                 && p.shellB.length <= SlotSpike.MAX_VERTICES;
-        p.pocket = p.searched && reachesOverlay(p);
-        p.spikes = p.gates.forced() == null ? SlotSpike.of(p.f, p.shellA, p.shellB, false) : null;
+        p.spikes = p.gates.forced() == null ? SlotSpike.of(p.f, p.shellA, p.shellB, false, () -> {
+            p.asked = true;
+            p.plain = plainPlan(p);
+            p.worth = SlotSpike.worthSearching(p.plain, p.shellA, p.shellB, false);
+            return p.worth;
+        }) : null;
+        p.pocket = p.worth && reachesOverlay(p);
         p.spiked = p.spikes == null ? null : spikedShell(p);
         if (p.spiked == null) {
             p.shell = ValidityRepair.matchShell((r, delta, shift, forced) -> {
@@ -221,13 +234,26 @@ public final class PlanSplit {
         });
         s.put("HoleMatching.of", i -> HoleMatching.of(ps[i].a, ps[i].b));
         s.put("Gates.of", i -> Gates.of(ps[i].f, ps[i].a, ps[i].b, ps[i].shellA, ps[i].shellB, ps[i].holes));
-        s.put("SlotSpike.of (shell) all", i -> {
-            if (ps[i].gates.forced() == null) {
-                SlotSpike.of(ps[i].f, ps[i].shellA, ps[i].shellB, false);
+        s.put("SlotSpike.of (shell) all, asking for steadiness (incl. the plain plan)", i -> {
+            Pair p = ps[i];
+            if (p.gates.forced() == null) {
+                SlotSpike.of(p.f, p.shellA, p.shellB, false, () -> SlotSpike.worthSearching(plainPlan(p), p.shellA, p.shellB,
+                        false));
             }
         });
-        s.put("  SlotSpike sub: search before the overlay (all searched)", i -> {
+        s.put("  SlotSpike sub: search to the pockets (all searched)", i -> {
             if (ps[i].searched) {
+                SlotSpike.search(ps[i].f, ps[i].shellA, ps[i].shellB, false, () -> false);
+            }
+        });
+        s.put("  SlotSpike sub: worthSearching (pairs asked; plain plan made before)", i -> {
+            Pair p = ps[i];
+            if (p.asked) {
+                SlotSpike.worthSearching(p.plain, p.shellA, p.shellB, false);
+            }
+        });
+        s.put("  SlotSpike sub: search after the pockets, before the overlay (pairs worth it)", i -> {
+            if (ps[i].worth) {
                 SlotSpike.search(ps[i].f, ps[i].shellA, ps[i].shellB, false);
             }
         });
@@ -282,6 +308,12 @@ public final class PlanSplit {
         return s;
     }
 
+    /** The shell's plain plan in the first frame, as TafbmMorpher makes it for the slot search. */
+    private static RingPlan plainPlan(Pair p) {
+        return RingPlan.of(match(p.shellA, p.shellB, null, p.radius, OPTIONS.angleTolerance(), p.frames[0]), null,
+                RingPlan.Pin.CENTRE, p.centre, p.frames[0]);
+    }
+
     /** Whether SlotSpike.of reaches its overlay for the pair's shells. */
     private static boolean reachesOverlay(Pair p) {
         return SlotSpike.search(p.f, p.shellA, p.shellB, false) != null;
@@ -294,10 +326,9 @@ public final class PlanSplit {
         if (!ValidityRepair.probesValid(plan, p.f)) {
             return null;
         }
-        RingPlan plain = RingPlan.of(match(p.shellA, p.shellB, null, p.radius, OPTIONS.angleTolerance(), none), null,
-                RingPlan.Pin.CENTRE, p.centre, none);
-        return SlotSpike.steadier(plan, plain, SlotSpike.enough(p.f, p.shellA, p.shellB, false)) ? new ValidityRepair.ShellMatch(plan, p.radius,
-                OPTIONS.angleTolerance(), none) : null;
+        // the plain plan was made by the slot search (TafbmMorpher reuses it)
+        return SlotSpike.steadier(plan, p.plain, SlotSpike.enough(p.f, p.shellA, p.shellB, false))
+                ? new ValidityRepair.ShellMatch(plan, p.radius, OPTIONS.angleTolerance(), none) : null;
     }
 
     private static SideMatching match(Coordinate[] ca, Coordinate[] cb, int[] forced, double radius, double delta,
@@ -321,7 +352,8 @@ public final class PlanSplit {
             Coordinate[] cb = Rings.cleanCcw(holeB);
             RingPlan plan = RingPlan.of(match(ca, cb, null, radius, OPTIONS.angleTolerance(), shift), null,
                     RingPlan.Pin.CENTRE, centre, shift);
-            SlotSpike.Spiked spikes = SlotSpike.of(p.f, ca, cb, true);
+            SlotSpike.Spiked spikes = SlotSpike.of(p.f, ca, cb, true,
+                    () -> SlotSpike.worthSearching(plan, ca, cb, true));
             RingPlan spiked = spikes == null ? null : RingPlan.of(match(ca, spikes.ring(), spikes.forced(), radius,
                     OPTIONS.angleTolerance(), shift), null, RingPlan.Pin.CENTRE, centre, shift);
             boolean use = spiked != null && ValidityRepair.probesValid(spiked, p.f)
