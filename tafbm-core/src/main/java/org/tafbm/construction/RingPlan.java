@@ -557,32 +557,35 @@ public final class RingPlan {
     }
 
     /**
-     * The largest squared distance a vertex of {@link #at}'s rings moves between neighbouring values of {@code gs}
-     * (like-numbered vertices; the same arithmetic as at(g), without its coordinates), or infinity where at(g) is
-     * null or its ring has not the regular vertex count at some g of them. For step measures at plan time.
+     * Per step between neighbouring values of {@code gs}, the largest squared distance a vertex of {@link #at}'s
+     * rings moves (like-numbered vertices; the same arithmetic as at(g), without its coordinates), or null where
+     * at(g) is null or its ring has not the regular vertex count at some g of them. For step measures at plan time.
      *
      * @param gs the values of g, each in (0, 1), in the order of the steps
+     * @return {@code gs.length - 1} squared distances, or null
      */
-    public double largestSquaredMove(double[] gs) {
+    public double[] squaredMoves(double[] gs) {
         double[] prev = new double[2 * outCount];
         double[] cur = new double[2 * outCount];
-        double most = 0;
+        double[] moves = new double[Math.max(0, gs.length - 1)];
         for (int k = 0; k < gs.length; k++) {
             if (!regularAt(gs[k], cur)) {
-                return Double.POSITIVE_INFINITY;
+                return null;
             }
             if (k > 0) {
+                double most = 0;
                 for (int v = 0; v < 2 * outCount; v += 2) {
                     double dx = cur[v] - prev[v];
                     double dy = cur[v + 1] - prev[v + 1];
                     most = Math.max(most, dx * dx + dy * dy);
                 }
+                moves[k - 1] = most;
             }
             double[] t = prev;
             prev = cur;
             cur = t;
         }
-        return most;
+        return moves;
     }
 
     /**

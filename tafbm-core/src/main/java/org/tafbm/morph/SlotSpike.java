@@ -133,9 +133,17 @@ final class SlotSpike {
      */
     static boolean worthSearching(RingPlan plain, Coordinate[] a, Coordinate[] b, boolean holes) {
         // first the largest move of a vertex between neighbouring rings, without making them: at least each step's
-        // vertex bound (a vertex lies on the sides at its like-numbered vertex), one root in all (infinite where a
-        // ring is irregular: then no bound holds)
-        double largest = Math.sqrt(plain.largestSquaredMove(STEPS)) * BOUND_SLACK;
+        // vertex bound (a vertex lies on the sides at its like-numbered vertex), one root in all
+        double[] moves = plain.squaredMoves(STEPS);
+        if (moves == null) {
+            // no ring somewhere (an infinite step) or an irregular one (no vertex bound): steadier's own measure
+            return largestStep(plain) > enough(a, b, holes);
+        }
+        double moved = 0;
+        for (double m : moves) {
+            moved = Math.max(moved, m);
+        }
+        double largest = Math.sqrt(moved) * BOUND_SLACK;
         // enough's samples, vertices first, until a part of them reaches it: no step exceeds enough then
         Coordinate[] ca = closed(a);
         Coordinate[] cb = closed(b);
@@ -153,23 +161,19 @@ final class SlotSpike {
         }
         fromB = outside(b, ca, holes, largest, false, fromB);
         double enough = NEEDED * 0.01 * Math.max(fromA, fromB);
-        if (enough >= largest) {
-            return false;
-        }
-        // none stopped early: enough is what enough() measures; the steps are bounded as largestStep does
-        Coordinate[][] rp = rings(plain);
-        if (rp == null) {
-            return true; // the plain plan's step is infinite
-        }
-        int steps = rp.length - 1;
-        double[] bound = new double[steps];
-        for (int k = 0; k < steps; k++) {
-            bound[k] = vertexBound(rp[k], rp[k + 1]) * BOUND_SLACK;
-        }
-        for (int k = 0; k < steps; k++) {
-            if (bound[k] > enough && Math.max(orientedDistance(rp[k], rp[k + 1]),
-                    orientedDistance(rp[k + 1], rp[k])) > enough) {
-                return true;
+        // none stopped early: enough is what enough() measures. Only the steps whose move, then whose vertex bound
+        // (as largestStep bounds them), exceed it are measured, their rings made for them alone
+        for (int k = 0; k < moves.length; k++) {
+            if (Math.sqrt(moves[k]) * BOUND_SLACK > enough) {
+                Coordinate[] p = plain.at(STEPS[k]);
+                Coordinate[] q = plain.at(STEPS[k + 1]);
+                if (p == null || q == null) {
+                    return true;
+                }
+                if (vertexBound(p, q) * BOUND_SLACK > enough
+                        && Math.max(orientedDistance(p, q), orientedDistance(q, p)) > enough) {
+                    return true;
+                }
             }
         }
         return false;
@@ -181,7 +185,7 @@ final class SlotSpike {
      * area to the other ring, sampled at vertices and every 1/128 of the perimeter): below issue 12's goal of 3, as
      * a ring's line step bounds its region step from above. For holes the region is outside the rings.
      */
-    static double enough(GeometryFactory f, Coordinate[] a, Coordinate[] b, boolean holes) {
+    static double enough(Coordinate[] a, Coordinate[] b, boolean holes) {
         Coordinate[] ca = closed(a);
         Coordinate[] cb = closed(b);
         return NEEDED * 0.01 * Math.max(outside(a, cb, holes), outside(b, ca, holes));

@@ -217,7 +217,7 @@ public final class TafbmMorpher implements MorphStrategy {
         if (!ValidityRepair.probesValid(plan, f)) {
             return null;
         }
-        return SlotSpike.steadier(plan, plain[0], SlotSpike.enough(f, shellA, shellB, false))
+        return SlotSpike.steadier(plan, plain[0], SlotSpike.enough(shellA, shellB, false))
                 ? new ValidityRepair.ShellMatch(plan, radius, options.angleTolerance(), shift) : null;
     }
 
@@ -265,7 +265,7 @@ public final class TafbmMorpher implements MorphStrategy {
             RingPlan spiked = spikes == null ? null : ringPlan(ca, spikes.ring(), spikes.forced(), radius,
                     options.angleTolerance(), null, centre, shift);
             boolean useSpikes = spiked != null && ValidityRepair.probesValid(spiked, f)
-                    && SlotSpike.steadier(spiked, plan, SlotSpike.enough(f, ca, cb, true));
+                    && SlotSpike.steadier(spiked, plan, SlotSpike.enough(ca, cb, true));
             matched.add(new TafbmPlan.MatchedHole(useSpikes ? spiked : plan, Rings.closed(ca, false),
                     Rings.closed(cb, false), useSpikes ? spikes.cuts(spiked) : new int[0][]));
         }

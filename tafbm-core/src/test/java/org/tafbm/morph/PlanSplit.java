@@ -327,7 +327,7 @@ public final class PlanSplit {
             return null;
         }
         // the plain plan was made by the slot search (TafbmMorpher reuses it)
-        return SlotSpike.steadier(plan, p.plain, SlotSpike.enough(p.f, p.shellA, p.shellB, false))
+        return SlotSpike.steadier(plan, p.plain, SlotSpike.enough(p.shellA, p.shellB, false))
                 ? new ValidityRepair.ShellMatch(plan, p.radius, OPTIONS.angleTolerance(), none) : null;
     }
 
@@ -357,7 +357,7 @@ public final class PlanSplit {
             RingPlan spiked = spikes == null ? null : RingPlan.of(match(ca, spikes.ring(), spikes.forced(), radius,
                     OPTIONS.angleTolerance(), shift), null, RingPlan.Pin.CENTRE, centre, shift);
             boolean use = spiked != null && ValidityRepair.probesValid(spiked, p.f)
-                    && SlotSpike.steadier(spiked, plan, SlotSpike.enough(p.f, ca, cb, true));
+                    && SlotSpike.steadier(spiked, plan, SlotSpike.enough(ca, cb, true));
             matched.add(new TafbmPlan.MatchedHole(use ? spiked : plan, Rings.closed(ca, false),
                     Rings.closed(cb, false), use ? spikes.cuts(spiked) : new int[0][]));
         }

@@ -102,7 +102,7 @@ public final class SlotDigest {
         counts[0]++;
         SlotSpike.Spiked s = SlotSpike.of(f, a, b, holes);
         ByteBuffer buf = ByteBuffer.allocate(8);
-        d.update(buf.putDouble(0, SlotSpike.enough(f, a, b, holes)).array());
+        d.update(buf.putDouble(0, SlotSpike.enough(a, b, holes)).array());
         if (s == null) {
             d.update((byte) 'n');
             return;

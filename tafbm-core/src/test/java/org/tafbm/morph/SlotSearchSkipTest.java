@@ -42,7 +42,7 @@ class SlotSearchSkipTest {
                     Coordinate[] cb = pairs.get(k)[1];
                     boolean holes = k > 0;
                     RingPlan plain = plain(ca, cb);
-                    boolean expected = SlotSpike.largestStep(plain) > SlotSpike.enough(NlsPairs.FACTORY, ca, cb, holes);
+                    boolean expected = SlotSpike.largestStep(plain) > SlotSpike.enough(ca, cb, holes);
                     boolean actual = SlotSpike.worthSearching(plain, ca, cb, holes);
                     if (actual != expected) {
                         disagree.add(p.id() + (swapped ? " swapped" : "") + (holes ? " hole " + k : " shell"));
