@@ -78,15 +78,16 @@ import org.tafbm.matching.SideMatching;
  * side that closes it is shorter than GATE times the mouth's width and its direction is not kept. A slot whose spike
  * does not fit or is not kept (the spiked plan folds at a probe, or moves more between neighbouring g than the plain
  * one, or the plain one's steps stay within 2.5 × 0.01 × the rings' region Hausdorff distance ({@code
- * SlotSpike.enough}), as a cut-away spike is a jump of the slot's length to an outline measure at g = 0 → 0.05; rings
- * over 256 vertices are not searched) is shortened along its length as the paper's sides shrink, so its end travels
- * the slot's length while Hausdorff(a, b) sees only its half-width: steps between neighbouring g would reach 4 to 8 ×
- * 0.01 × Hausdorff(a, b). Slots are found straight, with one bend (416820296, 4.09 before), with jogs at the end
- * wall's corners (416821229, 3.71) or with a ragged end wall (417551092, 3.54); the worst step on the NLS pairs is
- * now 2.98 (416819772 at g = 0), none of the 574 above 3 (416821371's 64 m courtyard arm went from 7.87 to 1.77,
- * 416821422's short one from 4.99 to 2.48, 416819820's 68 m notch, whose spike starts at the tip of b's V, from 7.82
- * to 1.91). Finding the slots costs an overlay per ring pair at plan time (where
- * a has two vertices in a pocket of b), and a spiked ring 2 × 99 evaluations.
+ * SpikeSteadiness.enough}), as a cut-away spike is a jump of the slot's length to an outline measure at g = 0 →
+ * 0.05; rings over 256 vertices are not searched) is shortened along its length as the paper's sides shrink, so
+ * its end travels the slot's length while Hausdorff(a, b) sees only its half-width: steps between neighbouring g
+ * would reach 4 to 8 × 0.01 × Hausdorff(a, b). Slots are found straight, with one bend (416820296, 4.09 before), with
+ * jogs at the end wall's corners (416821229, 3.71) or with a ragged end wall (417551092, 3.54); the worst step on the
+ * NLS pairs is now 2.98 (416819772 at g = 0), none of the 574 above 3 (416821371's 64 m courtyard arm went from 7.87 to
+ * 1.77, 416821422's short one from 4.99 to 2.48, 416819820's 68 m notch, whose spike starts at the tip of b's V, from
+ * 7.82 to 1.91). Where a has two vertices in a pocket of b, finding the slots costs at plan time 99 evaluations of the
+ * plain plan's vertices (SpikeSteadiness.worthSearching: could a spike be kept at all?), and only where it could, the
+ * search and its overlay; a spiked ring 2 × 99 evaluations.
  */
 public final class TafbmMorpher implements MorphStrategy {
     private final TafbmOptions options;
@@ -171,7 +172,7 @@ public final class TafbmMorpher implements MorphStrategy {
         RingPlan[] plain = new RingPlan[1];
         SlotSpike.Spiked spikes = gates.forced() == null ? SlotSpike.of(f, shellA, shellB, false, () -> {
             plain[0] = ringPlan(shellA, shellB, null, radius, options.angleTolerance(), anchor, centre, frames[0]);
-            return SlotSpike.worthSearching(plain[0], shellA, shellB, false);
+            return SpikeSteadiness.worthSearching(plain[0], shellA, shellB, false);
         }) : null;
         ValidityRepair.ShellMatch spiked = spikes == null ? null : spikedShell(shellA, shellB, spikes, radius,
                 anchor, centre, frames[0], f, plain);
@@ -205,7 +206,7 @@ public final class TafbmMorpher implements MorphStrategy {
 
     /**
      * The shell's plan with its slots' spikes, matched with r and δ as given; null when a probe is not simple or it
-     * is not steadier than the plain plan ({@link SlotSpike#steadier}).
+     * is not steadier than the plain plan ({@link SpikeSteadiness#steadier}).
      *
      * @param plain the plain plan (r, δ, shift, no forced split points), made by the slot search
      */
@@ -217,7 +218,7 @@ public final class TafbmMorpher implements MorphStrategy {
         if (!ValidityRepair.probesValid(plan, f)) {
             return null;
         }
-        return SlotSpike.steadier(plan, plain[0], SlotSpike.enough(shellA, shellB, false))
+        return SpikeSteadiness.steadier(plan, plain[0], SpikeSteadiness.enough(shellA, shellB, false))
                 ? new ValidityRepair.ShellMatch(plan, radius, options.angleTolerance(), shift) : null;
     }
 
@@ -261,11 +262,11 @@ public final class TafbmMorpher implements MorphStrategy {
             RingPlan plan = ringPlan(ca, cb, null, radius, options.angleTolerance(), null, centre, shift);
             // an arm of a's courtyard that b's does not have closes across its width, as a slot of the shell does
             SlotSpike.Spiked spikes = SlotSpike.of(f, ca, cb, true,
-                    () -> SlotSpike.worthSearching(plan, ca, cb, true));
+                    () -> SpikeSteadiness.worthSearching(plan, ca, cb, true));
             RingPlan spiked = spikes == null ? null : ringPlan(ca, spikes.ring(), spikes.forced(), radius,
                     options.angleTolerance(), null, centre, shift);
             boolean useSpikes = spiked != null && ValidityRepair.probesValid(spiked, f)
-                    && SlotSpike.steadier(spiked, plan, SlotSpike.enough(ca, cb, true));
+                    && SpikeSteadiness.steadier(spiked, plan, SpikeSteadiness.enough(ca, cb, true));
             matched.add(new TafbmPlan.MatchedHole(useSpikes ? spiked : plan, Rings.closed(ca, false),
                     Rings.closed(cb, false), useSpikes ? spikes.cuts(spiked) : new int[0][]));
         }

@@ -179,7 +179,7 @@ public final class PlanSplit {
         p.spikes = p.gates.forced() == null ? SlotSpike.of(p.f, p.shellA, p.shellB, false, () -> {
             p.asked = true;
             p.plain = plainPlan(p);
-            p.worth = SlotSpike.worthSearching(p.plain, p.shellA, p.shellB, false);
+            p.worth = SpikeSteadiness.worthSearching(p.plain, p.shellA, p.shellB, false);
             return p.worth;
         }) : null;
         p.pocket = p.worth && reachesOverlay(p);
@@ -237,7 +237,7 @@ public final class PlanSplit {
         s.put("SlotSpike.of (shell) all, asking for steadiness (incl. the plain plan)", i -> {
             Pair p = ps[i];
             if (p.gates.forced() == null) {
-                SlotSpike.of(p.f, p.shellA, p.shellB, false, () -> SlotSpike.worthSearching(plainPlan(p), p.shellA, p.shellB,
+                SlotSpike.of(p.f, p.shellA, p.shellB, false, () -> SpikeSteadiness.worthSearching(plainPlan(p), p.shellA, p.shellB,
                         false));
             }
         });
@@ -249,7 +249,7 @@ public final class PlanSplit {
         s.put("  SlotSpike sub: worthSearching (pairs asked; plain plan made before)", i -> {
             Pair p = ps[i];
             if (p.asked) {
-                SlotSpike.worthSearching(p.plain, p.shellA, p.shellB, false);
+                SpikeSteadiness.worthSearching(p.plain, p.shellA, p.shellB, false);
             }
         });
         s.put("  SlotSpike sub: search after the pockets, before the overlay (pairs worth it)", i -> {
@@ -327,7 +327,7 @@ public final class PlanSplit {
             return null;
         }
         // the plain plan was made by the slot search (TafbmMorpher reuses it)
-        return SlotSpike.steadier(plan, p.plain, SlotSpike.enough(p.shellA, p.shellB, false))
+        return SpikeSteadiness.steadier(plan, p.plain, SpikeSteadiness.enough(p.shellA, p.shellB, false))
                 ? new ValidityRepair.ShellMatch(plan, p.radius, OPTIONS.angleTolerance(), none) : null;
     }
 
@@ -353,11 +353,11 @@ public final class PlanSplit {
             RingPlan plan = RingPlan.of(match(ca, cb, null, radius, OPTIONS.angleTolerance(), shift), null,
                     RingPlan.Pin.CENTRE, centre, shift);
             SlotSpike.Spiked spikes = SlotSpike.of(p.f, ca, cb, true,
-                    () -> SlotSpike.worthSearching(plan, ca, cb, true));
+                    () -> SpikeSteadiness.worthSearching(plan, ca, cb, true));
             RingPlan spiked = spikes == null ? null : RingPlan.of(match(ca, spikes.ring(), spikes.forced(), radius,
                     OPTIONS.angleTolerance(), shift), null, RingPlan.Pin.CENTRE, centre, shift);
             boolean use = spiked != null && ValidityRepair.probesValid(spiked, p.f)
-                    && SlotSpike.steadier(spiked, plan, SlotSpike.enough(ca, cb, true));
+                    && SpikeSteadiness.steadier(spiked, plan, SpikeSteadiness.enough(ca, cb, true));
             matched.add(new TafbmPlan.MatchedHole(use ? spiked : plan, Rings.closed(ca, false),
                     Rings.closed(cb, false), use ? spikes.cuts(spiked) : new int[0][]));
         }

@@ -118,7 +118,7 @@ class SlotClosureTest {
      * courtyard's arm is; the spike runs along the walls and square to b's side. Shortened along their length they
      * step 2.45, 2.03 and 1.79 × 0.01 × Hausdorff(a, b) (1.76, 1.04 and 1.01 closed across their width): within
      * issue 12's goal of 3, so the spike is not worth the crack it leaves to an outline measure at g = 0 → 0.05
-     * ({@link SlotSpike#steadier}) and the plain plan is kept.
+     * ({@link SpikeSteadiness#steadier}) and the plain plan is kept.
      */
     @Test
     void aNotchInALargerPartOfBMinusAIsFoundFromItsEndWall() {

@@ -17,7 +17,7 @@ import org.tafbm.testdata.NlsPairs;
 
 /**
  * Speed-work guard for {@link SlotSpike}, not a test: a SHA-256 over what {@link SlotSpike#of} returns (every bit
- * of the spiked ring, the forced vertices and the walls, or that it found none) and over {@link SlotSpike#enough},
+ * of the spiked ring, the forced vertices and the walls, or that it found none) and over {@link SpikeSteadiness#enough},
  * for the shells and every combination of a's and b's holes of the NLS pairs (and with the argument {@code osm}, of
  * the OSM footprints against OsmWholeDatasetTest's generalization), each as given, with a and b swapped, and
  * turned about a's centroid by a few angles (so that many more slots, and near misses, are searched than the
@@ -102,7 +102,7 @@ public final class SlotDigest {
         counts[0]++;
         SlotSpike.Spiked s = SlotSpike.of(f, a, b, holes);
         ByteBuffer buf = ByteBuffer.allocate(8);
-        d.update(buf.putDouble(0, SlotSpike.enough(a, b, holes)).array());
+        d.update(buf.putDouble(0, SpikeSteadiness.enough(a, b, holes)).array());
         if (s == null) {
             d.update((byte) 'n');
             return;

@@ -13,11 +13,11 @@ import org.tafbm.matching.SideMatcher;
 import org.tafbm.testdata.NlsPairs;
 
 /**
- * TafbmMorpher searches a's slots past their cheapest tests only where {@link SlotSpike#worthSearching} says a spike
- * could be kept (issue 13: the plain plan's steadiness decides before the costly search). That skip changes no
- * plan only if worthSearching is exactly steadier's first test: the plain plan's largest step above
- * {@link SlotSpike#enough}. Checked on every bundled NLS pair's shells and matched courtyards, as given and with
- * the scales swapped (more unsteady plain plans).
+ * TafbmMorpher searches a's slots past their cheapest tests only where {@link SpikeSteadiness#worthSearching} says
+ * a spike could be kept (issue 13: the plain plan's steadiness decides before the costly search). That skip
+ * changes no plan only if worthSearching is exactly steadier's first test: the plain plan's largest step above
+ * {@link SpikeSteadiness#enough}. Checked on every bundled NLS pair's shells and matched courtyards, as given and
+ * with the scales swapped (more unsteady plain plans).
  */
 class SlotSearchSkipTest {
     private static final TafbmOptions OPTIONS = TafbmOptions.defaults();
@@ -42,8 +42,8 @@ class SlotSearchSkipTest {
                     Coordinate[] cb = pairs.get(k)[1];
                     boolean holes = k > 0;
                     RingPlan plain = plain(ca, cb);
-                    boolean expected = SlotSpike.largestStep(plain) > SlotSpike.enough(ca, cb, holes);
-                    boolean actual = SlotSpike.worthSearching(plain, ca, cb, holes);
+                    boolean expected = SpikeSteadiness.largestStep(plain) > SpikeSteadiness.enough(ca, cb, holes);
+                    boolean actual = SpikeSteadiness.worthSearching(plain, ca, cb, holes);
                     if (actual != expected) {
                         disagree.add(p.id() + (swapped ? " swapped" : "") + (holes ? " hole " + k : " shell"));
                     }
