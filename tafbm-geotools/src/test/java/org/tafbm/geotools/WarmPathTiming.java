@@ -50,13 +50,24 @@ import org.tafbm.morph.TafbmOptions;
  * </ul>
  *
  * <p>Args: rounds (default 30), requests per variant and round (default 5), optionally the variants to run
- * (comma-separated; plain and warm are needed for the ratio).
+ * (comma-separated; plain and warm are needed for the ratio, and with touch and eval also for the floor line:
+ * (plain + touch + eval) / plain, roughly the least warm / plain can be with a full comparison and the core's
+ * evaluation, whatever the process does besides).
+ *
+ * <p>With {@code -Dwarmpath.after=warm} every timed request of a part (every variant but plain, warm and the
+ * map's two, which stay back to back as in JMH) comes right after an untimed warm request, so that each part is
+ * timed in the cache state the warm path leaves (a request's allocation and the other features' plans and keys
+ * push the layer's geometries, keys and plans out of the CPU's caches), not hot from the part's own previous
+ * request: on the benchmark's layer the parts read several times slower that way (touch and hash 3-5 times),
+ * which is what they cost inside morphWarm.
  */
 public final class WarmPathTiming {
     private static final int FEATURES = 1000;
     private static final double TA = 10_000;
     private static final double TB = 50_000;
     private static final ThreadMXBean CPU = ManagementFactory.getThreadMXBean();
+    /** The variants that are whole benchmark operations, timed back to back as JMH times them. */
+    private static final List<String> WHOLE = List.of("plain", "warm", "mapPlain", "mapWarm");
 
     private WarmPathTiming() {
     }
@@ -66,6 +77,11 @@ public final class WarmPathTiming {
         int rounds = args.length > 0 ? Integer.parseInt(args[0]) : 30;
         int reps = args.length > 1 ? Integer.parseInt(args[1]) : 5;
         Map<String, LongSupplier> variants = variants();
+        String afterName = System.getProperty("warmpath.after");
+        LongSupplier after = afterName == null ? null : variants.get(afterName);
+        if (afterName != null && after == null) {
+            throw new IllegalArgumentException("warmpath.after: no variant " + afterName);
+        }
         if (args.length > 2) { // a subset, e.g. for a profiler: plain,warm
             variants.keySet().retainAll(List.of(args[2].split(",")));
         }
@@ -75,6 +91,9 @@ public final class WarmPathTiming {
         for (int r = -5; r < rounds; r++) { // 5 rounds of warm-up
             for (Map.Entry<String, LongSupplier> v : variants.entrySet()) {
                 for (int i = 0; i < reps; i++) {
+                    if (after != null && !WHOLE.contains(v.getKey())) {
+                        sink += after.getAsLong(); // untimed: leaves the caches as that request does
+                    }
                     long t0 = CPU.getCurrentThreadCpuTime();
                     sink += v.getValue().getAsLong();
                     long t = CPU.getCurrentThreadCpuTime() - t0;
@@ -103,6 +122,22 @@ public final class WarmPathTiming {
         }
         double[] q = quartiles(ratios);
         System.out.printf(Locale.ROOT, "warm/plain per round: median %.2f (q1 %.2f, q3 %.2f)%n", q[1], q[0], q[2]);
+        List<Double> touch = times.get("touch");
+        List<Double> eval = times.get("eval");
+        if (touch == null || eval == null) {
+            return;
+        }
+        // what no process can go below: the pass, every vertex of a and b read once (the full comparison's
+        // reads) and the core's evaluation; the process's own cost is warm minus this
+        List<Double> floors = new ArrayList<>();
+        for (int r = 0; r < rounds; r++) {
+            double p = quartiles(plain.subList(r * reps, (r + 1) * reps))[1];
+            floors.add((p + quartiles(touch.subList(r * reps, (r + 1) * reps))[1]
+                    + quartiles(eval.subList(r * reps, (r + 1) * reps))[1]) / p);
+        }
+        double[] f = quartiles(floors);
+        System.out.printf(Locale.ROOT, "(plain+touch+eval)/plain per round: median %.2f (q1 %.2f, q3 %.2f)%n", f[1],
+                f[0], f[2]);
     }
 
     /**
