@@ -17,8 +17,9 @@ import org.tafbm.testdata.Shapes;
 
 /**
  * HoleMatching decides some pairs without an overlay (a lone candidate with a vertex inside the other hole; holes
- * whose rings neither meet nor nest): the pairs must be those of the plain rule, greedy by the overlay's
- * intersection area, largest first.
+ * whose rings neither meet nor nest) and orders the others by ClipArea's estimates where they are far enough apart:
+ * the pairs must be those of the plain rule, greedy by the overlay's intersection area, largest first, in that order
+ * (ties included: the grid's holes often overlap by the same area).
  */
 class HoleMatchingTest {
     private static final GeometryFactory F = NlsPairs.FACTORY;
@@ -43,7 +44,7 @@ class HoleMatchingTest {
         Random rnd = new Random(12);
         int paired = 0;
         int unpaired = 0;
-        for (int k = 0; k < 1500; k++) {
+        for (int k = 0; k < 3000; k++) {
             Polygon a = holed(rnd, 1 + rnd.nextInt(3));
             Polygon b = holed(rnd, 1 + rnd.nextInt(3));
             int[][] got = HoleMatching.of(a, b).pairs();
@@ -52,8 +53,41 @@ class HoleMatchingTest {
             paired += got.length;
             unpaired += a.getNumInteriorRing() - got.length;
         }
-        assertThat(paired).isGreaterThan(300);
-        assertThat(unpaired).isGreaterThan(300);
+        assertThat(paired).isGreaterThan(600);
+        assertThat(unpaired).isGreaterThan(600);
+    }
+
+    @Test
+    void congruentOverlapsTieAsTheOverlaySays() {
+        // two copies of the same pair of overlapping holes, at map coordinates, the second moved and its hole of a
+        // read the other way round: the true areas tie, the overlay's and the estimates differ in their last bits
+        // and disagree on the order about a time in four; the order must be the overlay's
+        Random rnd = new Random(3);
+        for (int k = 0; k < 400; k++) {
+            double x = 380_000 + rnd.nextDouble() * 1000;
+            double y = 6_670_000 + rnd.nextDouble() * 1000;
+            double turn = rnd.nextDouble();
+            double ox = 7.3 + rnd.nextDouble();
+            double oy = rnd.nextDouble();
+            double dx = 0.5 + rnd.nextDouble();
+            double dy = rnd.nextDouble();
+            LinearRing shell = rect(x - 5, y - 5, 20, 20, 0);
+            Polygon a = F.createPolygon(shell, new LinearRing[] {rect(x, y, 3, 2, turn),
+                rect(x + ox, y + oy, 3, 2, turn).reverse()});
+            Polygon b = F.createPolygon(shell, new LinearRing[] {rect(x + dx, y + dy, 2.5, 2.2, turn + 0.3),
+                rect(x + ox + dx, y + oy + dy, 2.5, 2.2, turn + 0.3)});
+            assertThat(HoleMatching.of(a, b).pairs()).as(a.toText() + " / " + b.toText())
+                    .isDeepEqualTo(reference(a, b));
+        }
+    }
+
+    /** A w × h rectangle from (x, y), turned by the angle (radians). */
+    private static LinearRing rect(double x, double y, double w, double h, double turn) {
+        double c = Math.cos(turn);
+        double s = Math.sin(turn);
+        return F.createLinearRing(new Coordinate[] {new Coordinate(x, y), new Coordinate(x + w * c, y + w * s),
+            new Coordinate(x + w * c - h * s, y + w * s + h * c), new Coordinate(x - h * s, y + h * c),
+            new Coordinate(x, y)});
     }
 
     /** Holes of a random 3 × 3 grid cell size, in a 40 × 40 shell; they may touch, never overlap each other. */
@@ -70,11 +104,16 @@ class HoleMatchingTest {
             double y = 2 + 12 * (cell / 3) + rnd.nextInt(4);
             double w = 1 + rnd.nextInt(8);
             double t = 1 + rnd.nextInt(8);
-            Coordinate[] c = rnd.nextBoolean()
+            int kind = rnd.nextInt(3);
+            // rectangles and triangles are convex (ClipArea clips by them); L shapes are not (a fan of triangles)
+            Coordinate[] c = kind == 0
                     ? new Coordinate[] {new Coordinate(x, y), new Coordinate(x + w, y), new Coordinate(x + w, y + t),
                         new Coordinate(x, y + t), new Coordinate(x, y)}
-                    : new Coordinate[] {new Coordinate(x, y), new Coordinate(x + w, y), new Coordinate(x, y + t),
-                        new Coordinate(x, y)};
+                    : kind == 1 ? new Coordinate[] {new Coordinate(x, y), new Coordinate(x + w, y),
+                        new Coordinate(x, y + t), new Coordinate(x, y)}
+                    : new Coordinate[] {new Coordinate(x, y), new Coordinate(x + w + 1, y),
+                        new Coordinate(x + w + 1, y + 1), new Coordinate(x + 1, y + 1),
+                        new Coordinate(x + 1, y + t + 1), new Coordinate(x, y + t + 1), new Coordinate(x, y)};
             rings.add(F.createLinearRing(c));
         }
         LinearRing shell = F.createLinearRing(new Coordinate[] {new Coordinate(0, 0), new Coordinate(40, 0),
