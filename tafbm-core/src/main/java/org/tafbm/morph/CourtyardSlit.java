@@ -87,12 +87,33 @@ final class CourtyardSlit {
         if (!ringsMeet(h, ring) && RayCrossingCounter.locatePointInRing(h[0], ring) == Location.INTERIOR) {
             return null; // wholly inside the other end's shell: nothing of it outside, no overlay needed
         }
-        double outside = OverlayNGRobust.overlay(hp, otherShell, OverlayNG.DIFFERENCE).getArea();
-        if (!(outside >= OPEN * hp.getArea())) {
+        if (!open(hp, otherShell)) {
             return null;
         }
         Slit straight = search(f, shell, holes, hole, hp, other, false);
         return straight != null ? straight : search(f, shell, holes, hole, hp, other, true);
+    }
+
+    /**
+     * Whether at least {@link #OPEN} of the hole lies outside the other end's shell, as the overlay's difference area
+     * says; decided without it where {@link ClipArea}'s estimate of the part inside is far enough from the line.
+     */
+    static boolean open(Polygon hp, Polygon otherShell) {
+        double least = OPEN * hp.getArea();
+        Coordinate[] h = hp.getExteriorRing().getCoordinates();
+        Coordinate[] s = otherShell.getExteriorRing().getCoordinates();
+        boolean convex = ClipArea.isConvex(h);
+        double[] inside = convex || h.length <= s.length ? ClipArea.overlap(s, h, convex)
+                : ClipArea.overlap(h, s, false);
+        double bound = Math.max(inside[1], ClipArea.overlayBound(hp, otherShell)) + 1e-12 * hp.getArea();
+        double outside = hp.getArea() - inside[0];
+        if (outside - bound >= least) {
+            return true;
+        }
+        if (outside + bound < least) {
+            return false;
+        }
+        return OverlayNGRobust.overlay(hp, otherShell, OverlayNG.DIFFERENCE).getArea() >= least;
     }
 
     /** The best slit of the hole: straight ones, or (bent) ones of two segments at a right angle. */
@@ -522,7 +543,14 @@ final class CourtyardSlit {
             for (int r = 0; r < boundary.getNumGeometries(); r++) {
                 Coordinate[] line = boundary.getGeometryN(r).getCoordinates();
                 for (int i = 0; i + 1 < line.length; i++) {
-                    least = Math.min(least, Distance.pointToSegment(c, line[i], line[i + 1]));
+                    Coordinate a = line[i];
+                    Coordinate b = line[i + 1];
+                    // the side's box is farther than the least so far (with room for rounding): so is the side
+                    double ex = Math.max(0, Math.max(Math.min(a.x, b.x) - c.x, c.x - Math.max(a.x, b.x)));
+                    double ey = Math.max(0, Math.max(Math.min(a.y, b.y) - c.y, c.y - Math.max(a.y, b.y)));
+                    if (!(ex * ex + ey * ey > least * least * (1 + 1e-9))) {
+                        least = Math.min(least, Distance.pointToSegment(c, a, b));
+                    }
                 }
             }
         }
