@@ -1,7 +1,6 @@
 package org.tafbm.internal;
 
-import java.util.ArrayList;
-import java.util.List;
+import java.util.Arrays;
 import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.LineString;
 
@@ -22,23 +21,26 @@ public final class Rings {
      * Never mutates the ring. May return fewer than 3 points for a degenerate ring.
      */
     public static Coordinate[] cleanCcw(LineString ring) {
-        List<Coordinate> pts = withoutRepeats(ring);
-        // drop collinear vertices until none is left (a removal can make a neighbour collinear)
+        Coordinate[] pts = withoutRepeats(ring);
+        int n = pts.length;
+        // drop collinear vertices until none is left (a removal can make a neighbour collinear); the neighbours
+        // without a modulo, the removal in the array itself: the same vertices as a list's removals in this order
         boolean changed = true;
-        while (changed && pts.size() > 3) {
+        while (changed && n > 3) {
             changed = false;
-            for (int i = 0; i < pts.size() && pts.size() > 3; i++) {
-                Coordinate p = pts.get((i - 1 + pts.size()) % pts.size());
-                Coordinate q = pts.get(i);
-                Coordinate r = pts.get((i + 1) % pts.size());
+            for (int i = 0; i < n && n > 3; i++) {
+                Coordinate p = pts[i == 0 ? n - 1 : i - 1];
+                Coordinate q = pts[i];
+                Coordinate r = pts[i + 1 < n ? i + 1 : 0];
                 if (nearlyStraight(p, q, r) && Math.abs(turn(p, q, r)) < COLLINEAR_TURN) {
-                    pts.remove(i);
+                    System.arraycopy(pts, i + 1, pts, i, n - i - 1);
+                    n--;
                     i--;
                     changed = true;
                 }
             }
         }
-        Coordinate[] out = pts.toArray(new Coordinate[0]);
+        Coordinate[] out = n == pts.length ? pts : Arrays.copyOf(pts, n);
         if (out.length >= 3 && signedArea(out) < 0) {
             reverse(out);
         }
@@ -50,8 +52,7 @@ public final class Rings {
      * backwards from its first vertex, which stays first. Collinear vertices stay. Never mutates the ring.
      */
     public static Coordinate[] openCcw(LineString ring) {
-        List<Coordinate> pts = withoutRepeats(ring);
-        Coordinate[] open = pts.toArray(new Coordinate[0]);
+        Coordinate[] open = withoutRepeats(ring);
         if (open.length == 0 || signedArea(open) >= 0) {
             return open;
         }
@@ -63,19 +64,20 @@ public final class Rings {
     }
 
     /** 2D copies of the ring's vertices without closing point or consecutive repeated points. */
-    private static List<Coordinate> withoutRepeats(LineString ring) {
+    private static Coordinate[] withoutRepeats(LineString ring) {
         Coordinate[] c = ring.getCoordinates();
-        List<Coordinate> pts = new ArrayList<>(c.length);
+        Coordinate[] pts = new Coordinate[Math.max(0, c.length - 1)];
+        int n = 0;
         for (int i = 0; i < c.length - 1; i++) {
             Coordinate p = c[i];
-            if (pts.isEmpty() || !pts.get(pts.size() - 1).equals2D(p)) {
-                pts.add(new Coordinate(p.x, p.y));
+            if (n == 0 || !pts[n - 1].equals2D(p)) {
+                pts[n++] = new Coordinate(p.x, p.y);
             }
         }
-        while (pts.size() > 1 && pts.get(0).equals2D(pts.get(pts.size() - 1))) {
-            pts.remove(pts.size() - 1);
+        while (n > 1 && pts[0].equals2D(pts[n - 1])) {
+            n--;
         }
-        return pts;
+        return n == pts.length ? pts : Arrays.copyOf(pts, n);
     }
 
     /**

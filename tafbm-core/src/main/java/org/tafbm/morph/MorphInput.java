@@ -64,7 +64,7 @@ public final class MorphInput {
             if (shell != null) {
                 shell[0] = clean;
             }
-            if (Validity.isSimpleCcwRing(Rings.closed(clean, true))) {
+            if (Validity.isSimpleCcwRing(closedView(clean))) {
                 return p; // the common case, without IsValidOp's cost: a simple ring once repeated points are dropped
             }
         }
@@ -80,6 +80,19 @@ public final class MorphInput {
             throw new MorphInputException("zero-area-" + role, "The " + role + " polygon has zero area");
         }
         return p;
+    }
+
+    /**
+     * The cleaned ring closed for the simplicity test: {@code Rings.closed(clean, true)}, sharing clean's vertices
+     * instead of copying them where that keeps them in order (positive area; the test only reads them).
+     */
+    private static Coordinate[] closedView(Coordinate[] clean) {
+        if (!(clean.length >= 3 && Rings.signedArea(clean) > 0)) {
+            return Rings.closed(clean, true);
+        }
+        Coordinate[] r = java.util.Arrays.copyOf(clean, clean.length + 1);
+        r[clean.length] = clean[0];
+        return r;
     }
 
     private static void finite(CoordinateSequence s, String role) {

@@ -30,4 +30,36 @@ class RingsTest {
         assertThat(cleanedWithBump(1e-3)).hasSize(5);
         assertThat(cleanedWithBump(-1)).hasSize(5);
     }
+
+    @Test
+    void cleansRepeatsCollinearRunsAndTheWrapAndNeverTouchesTheInput() {
+        // clockwise, a repeated corner, collinear vertices on two sides, and a repeated closing point
+        LinearRing cw = Shapes.polygon("POLYGON ((0 0, 0 5, 0 10, 10 10, 10 10, 10 0, 5 0, 0 0))").getExteriorRing();
+        Coordinate[] before = cw.copy().getCoordinates();
+        assertThat(text(Rings.cleanCcw(cw))).isEqualTo("10 0, 10 10, 0 10, 0 0"); // the cleaned ring reversed
+        // openCcw keeps the collinear vertices and reads a clockwise ring backwards from its first vertex
+        assertThat(text(Rings.openCcw(cw))).isEqualTo("0 0, 5 0, 10 0, 10 10, 0 10, 0 5");
+        assertThat(cw.getCoordinates()).isEqualTo(before);
+        // the first vertex collinear (its neighbours are the last and the second), and a repeated closing point
+        LinearRing wrap = org.tafbm.testdata.NlsPairs.FACTORY.createLinearRing(new Coordinate[] {new Coordinate(5, 0), new Coordinate(10, 0),
+            new Coordinate(10, 10), new Coordinate(0, 10), new Coordinate(0, 0), new Coordinate(5, 0),
+            new Coordinate(5, 0)});
+        assertThat(text(Rings.cleanCcw(wrap))).isEqualTo("10 0, 10 10, 0 10, 0 0");
+        assertThat(text(Rings.openCcw(wrap))).isEqualTo("5 0, 10 0, 10 10, 0 10, 0 0");
+        // a run of collinear vertices on one side: all of them go
+        LinearRing run = Shapes.polygon("POLYGON ((0 0, 2 0, 4 0, 6 0, 10 0, 10 10, 0 10, 0 0))").getExteriorRing();
+        assertThat(text(Rings.cleanCcw(run))).isEqualTo("0 0, 10 0, 10 10, 0 10");
+    }
+
+    private static String text(Coordinate[] c) {
+        StringBuilder b = new StringBuilder();
+        for (Coordinate p : c) {
+            b.append(b.length() == 0 ? "" : ", ").append(fmt(p.x)).append(' ').append(fmt(p.y));
+        }
+        return b.toString();
+    }
+
+    private static String fmt(double v) {
+        return v == Math.rint(v) ? Long.toString((long) v) : Double.toString(v);
+    }
 }
