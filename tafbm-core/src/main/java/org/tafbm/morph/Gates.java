@@ -16,6 +16,7 @@ import org.tafbm.internal.Rings;
  * as g leaves 1). Holes without a partner and without a slit stay {@link OneSidedHole}s. Immutable.
  */
 final class Gates {
+    private static final int[][] NONE = new int[0][];
     private final Coordinate[] ringA;
     private final Coordinate[] ringB;
     private final int[][] wallsA;
@@ -53,6 +54,9 @@ final class Gates {
      */
     static Gates of(GeometryFactory f, Polygon a, Polygon b, Coordinate[] shellA, Coordinate[] shellB,
             HoleMatching holes) {
+        if (a.getNumInteriorRing() == 0 && b.getNumInteriorRing() == 0) {
+            return new Gates(shellA, shellB, NONE, NONE, new boolean[0], new boolean[0], null, List.of(), List.of());
+        }
         boolean[] joinedA = new boolean[a.getNumInteriorRing()];
         boolean[] joinedB = new boolean[b.getNumInteriorRing()];
         List<int[]> wallsA = new ArrayList<>();

@@ -189,8 +189,11 @@ public final class PlanSplit {
     }
 
     private static void prep(Pair p) {
-        Polygon a = MorphInput.forMorph(p.rawA, "detailed");
-        Polygon b = MorphInput.forMorph(p.rawB, "generalized");
+        // as TafbmMorpher: the check hands back the cleaned shells where it made them
+        Coordinate[][] cleanA = new Coordinate[1][];
+        Coordinate[][] cleanB = new Coordinate[1][];
+        Polygon a = MorphInput.forMorph(p.rawA, "detailed", cleanA);
+        Polygon b = MorphInput.forMorph(p.rawB, "generalized", cleanB);
         p.a = (Polygon) a.copy();
         p.b = (Polygon) b.copy();
         p.f = p.a.getFactory();
@@ -201,8 +204,8 @@ public final class PlanSplit {
         Coordinate none = new Coordinate(0, 0);
         p.frames = p.a.getEnvelopeInternal().intersects(p.b.getEnvelopeInternal())
                 ? new Coordinate[] {none, moved} : new Coordinate[] {moved, none};
-        p.shellA = Rings.cleanCcw(p.a.getExteriorRing());
-        p.shellB = Rings.cleanCcw(p.b.getExteriorRing());
+        p.shellA = cleanA[0] != null ? cleanA[0] : Rings.cleanCcw(p.a.getExteriorRing());
+        p.shellB = cleanB[0] != null ? cleanB[0] : Rings.cleanCcw(p.b.getExteriorRing());
     }
 
     private static Map<String, IntConsumer> steps(Pair[] ps) {
