@@ -281,9 +281,17 @@ final class CourtyardSlit {
                 }
             }
         }
-        ts = java.util.Arrays.copyOf(ts, n);
-        java.util.Arrays.sort(ts);
-        return ts;
+        // a handful of crossings: sorted in place by insertion, in Double.compare's order as Arrays.sort sorts
+        for (int i = 1; i < n; i++) {
+            double t = ts[i];
+            int j = i - 1;
+            while (j >= 0 && Double.compare(ts[j], t) > 0) {
+                ts[j + 1] = ts[j];
+                j--;
+            }
+            ts[j + 1] = t;
+        }
+        return n == ts.length ? ts : java.util.Arrays.copyOf(ts, n);
     }
 
     /** Whether the segments ab and pq touch or cross (JTS's robust orientation predicate). */
