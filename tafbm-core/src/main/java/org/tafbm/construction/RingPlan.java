@@ -135,7 +135,7 @@ public final class RingPlan {
         double[] r = new double[2 * n];
         double[] prev = null;
         for (double g : SAMPLES) {
-            if (!regularAt(g, r)) {
+            if (walk(g, r) != REGULAR) {
                 return null;
             }
             for (int v = 0; v < n; v++) {
@@ -170,11 +170,19 @@ public final class RingPlan {
         return box;
     }
 
+    /** {@link #walk}: at(g) is null (a side would flip). */
+    private static final int FLIPPED = -1;
+    /** {@link #walk}: at(g) has not the regular {@code outCount + 1} coordinates (sides vanished). */
+    private static final int IRREGULAR = 0;
+    /** {@link #walk}: at(g) has the regular coordinates, the vertices written. */
+    private static final int REGULAR = 1;
+
     /**
-     * The open vertices {@link #at} gives at g, as x, y pairs into xy, with the same arithmetic; false when at(g) is
-     * null or its ring has not the regular {@code outCount + 1} coordinates.
+     * The open vertices {@link #at} gives at g, as x, y pairs into xy (2 outCount values), with the same arithmetic:
+     * {@link #REGULAR} when at(g)'s ring has the regular {@code outCount + 1} coordinates (then xy holds all but its
+     * closing one), {@link #FLIPPED} when at(g) is null, else {@link #IRREGULAR}.
      */
-    private boolean regularAt(double g, double[] xy) {
+    private int walk(double g, double[] xy) {
         int n = sides;
         double h = 1 - g;
         double[] u = firstPass(g, h);
@@ -192,7 +200,7 @@ public final class RingPlan {
             double l = u[3 * i + 2];
             double corrected = l * (1 - (ux * cx + uy * cy));
             if (l > 0 && !(corrected > 0)) {
-                return false;
+                return FLIPPED;
             }
             x += corrected * ux;
             y += corrected * uy;
@@ -208,7 +216,7 @@ public final class RingPlan {
         }
         // at's closed(): the ring is regular only when all outCount vertices are written and none merge at the end
         return written == outCount && !(written > 1 && Math.abs(xy[2 * written - 2] - xy[0])
-                + Math.abs(xy[2 * written - 1] - xy[1]) < tiny);
+                + Math.abs(xy[2 * written - 1] - xy[1]) < tiny) ? REGULAR : IRREGULAR;
     }
 
     /** Each output side's box (the union of its end vertices' boxes; side i runs from vertex i to i + 1 mod n). */
@@ -227,33 +235,28 @@ public final class RingPlan {
     /** Non-adjacent output sides (i, j) whose end-vertex boxes overlap, flattened, as unsigned bytes. */
     private static byte[] candidatePairs(double[] box, int n) {
         double[] side = sideBoxes(box, n);
-        int[] out = new int[16];
+        byte[] out = new byte[32];
         int size = 0;
         for (int i = 0; i < n; i++) {
             double minx = side[4 * i];
             double miny = side[4 * i + 1];
             double maxx = side[4 * i + 2];
             double maxy = side[4 * i + 3];
-            for (int j = i + 2; j < n; j++) {
-                if (i == 0 && j == n - 1) {
-                    continue;
-                }
-                if (side[4 * j + 2] < minx || side[4 * j] > maxx || side[4 * j + 3] < miny
-                        || side[4 * j + 1] > maxy) {
+            int last = i == 0 ? n - 1 : n; // side n - 1 is adjacent to side 0
+            for (int j = i + 2; j < last; j++) {
+                int q = 4 * j;
+                // | rather than ||: boxes are mostly apart, and one branch predicts better than four
+                if (side[q + 2] < minx | side[q] > maxx | side[q + 3] < miny | side[q + 1] > maxy) {
                     continue;
                 }
                 if (size + 2 > out.length) {
                     out = java.util.Arrays.copyOf(out, out.length * 2);
                 }
-                out[size++] = i;
-                out[size++] = j;
+                out[size++] = (byte) i; // n <= SCAN_LIMIT = 256: every index fits an unsigned byte
+                out[size++] = (byte) j;
             }
         }
-        byte[] pairs = new byte[size];
-        for (int k = 0; k < size; k++) {
-            pairs[k] = (byte) out[k]; // n <= SCAN_LIMIT = 256: every index fits an unsigned byte
-        }
-        return pairs;
+        return java.util.Arrays.copyOf(out, size);
     }
 
     /**
@@ -264,6 +267,33 @@ public final class RingPlan {
      */
     public boolean isSimple(Coordinate[] ring, org.locationtech.jts.geom.GeometryFactory factory) {
         return simplicity(ring, factory) != NOT_SIMPLE;
+    }
+
+    /**
+     * Whether the ring at g is a ring and simple: {@code at(g) != null && isSimple(at(g), factory)}, the same
+     * decision, made without the ring's coordinates where it has its regular vertex count and every vertex lies in
+     * its box (the usual case; otherwise at and isSimple are asked). Allocates one working array of the ring's size.
+     *
+     * @param g in (0, 1), as for {@link #at}
+     * @param factory the factory for JTS's test of large rings
+     * @return whether the ring at g exists and is simple
+     */
+    public boolean isSimpleAt(double g, org.locationtech.jts.geom.GeometryFactory factory) {
+        if (boxes != null) {
+            double[] xy = new double[2 * outCount];
+            int walked = walk(g, xy);
+            if (walked == FLIPPED) {
+                return false;
+            }
+            if (walked == REGULAR) {
+                int verdict = Validity.isSimpleCcwRingInBoxes(xy, outCount, pinAx, pinAy, boxes, candidates);
+                if (verdict != Validity.OUT_OF_BOX) {
+                    return verdict == Validity.SIMPLE;
+                }
+            }
+        }
+        Coordinate[] c = at(g);
+        return c != null && isSimple(c, factory);
     }
 
     /** {@link #simplicity}: not simple. */
@@ -349,27 +379,29 @@ public final class RingPlan {
         int na = m.sizeA();
         double[] len = new double[na];
         double[] alpha = new double[na];
+        boolean[] hom = new boolean[na];
         for (int i = 0; i < na; i++) {
-            len[i] = m.vertexA(i).distance(m.vertexA((i + 1) % na));
+            len[i] = m.lengthA(i); // the distance of vertex i and i + 1
             // directions come from the original side a piece lies on, so pieces of one side are exactly parallel
-            alpha[i] = sourceAzimuth(m, i);
+            alpha[i] = m.directionA(i);
+            hom[i] = m.isHomogeneous(i);
         }
         int nb = m.sizeB();
         double[] beta = new double[nb];
         double[] blen = new double[nb];
         for (int j = 0; j < nb; j++) {
-            Coordinate s = m.vertexB(j);
-            Coordinate e = m.vertexB((j + 1) % nb);
-            beta[j] = Math.atan2(e.y - s.y, e.x - s.x);
-            blen[j] = s.distance(e);
+            beta[j] = m.directionB(j);
+            blen[j] = m.lengthB(j);
         }
         double[] subsetRotation = new double[nb];
         double ringRotation = rotations(m, len, alpha, beta, subsetRotation);
         Sides sides = new Sides(na + nb); // every side of a, and at most one inserted b side per subset
         int[] planIndexOfA = new int[na];
+        double[] atB = new double[na];
         for (int j = 0; j < nb; j++) {
             if (homogeneousLength(m, len, j) > 0) {
-                addHomogeneousSubset(sides, m, j, len, alpha, beta[j], blen[j], subsetRotation[j], planIndexOfA);
+                addHomogeneousSubset(sides, m, j, len, hom, alpha, beta[j], blen[j], subsetRotation[j], planIndexOfA,
+                        atB);
             } else {
                 addGrowingSubset(sides, m, j, len, alpha, beta[j], blen[j], ringRotation, planIndexOfA);
             }
@@ -422,25 +454,21 @@ public final class RingPlan {
      * A subset with homogeneous sides: their lengths go to b's side by eq. 12, 13, heterogeneous ones to nothing
      * (eq. 10); homogeneous sides turn to b's direction, heterogeneous ones by the subset's rotation.
      */
-    private static void addHomogeneousSubset(Sides sides, SideMatching m, int j, double[] len, double[] alpha,
-            double beta, double blen, double rotation, int[] planIndexOfA) {
+    private static void addHomogeneousSubset(Sides sides, SideMatching m, int j, double[] len, boolean[] hom,
+            double[] alpha, double beta, double blen, double rotation, int[] planIndexOfA, double[] atB) {
         int s = m.split(j);
         int e = m.split(j + 1);
-        boolean[] subHom = new boolean[e - s];
-        for (int i = s; i < e; i++) {
-            subHom[i - s] = m.isHomogeneous(i);
-        }
-        // λ(0); λ(1) is a's length
-        double[] atB = SideInterpolation.lengths(java.util.Arrays.copyOfRange(len, s, e), subHom, blen, 0);
+        // λ(0) into atB[s .. e - 1]; λ(1) is a's length
+        SideInterpolation.lengths(len, hom, s, e, blen, 0, atB);
         double bDirX = Math.cos(beta);
         double bDirY = Math.sin(beta);
         for (int i = s; i < e; i++) {
             planIndexOfA[i] = sides.size();
             double aDirX = Math.cos(alpha[i]);
             double aDirY = Math.sin(alpha[i]);
-            double atZero = atB[i - s];
+            double atZero = atB[i];
             sides.from(m.sourceSideA(i), j);
-            if (m.isHomogeneous(i)) {
+            if (hom[i]) {
                 sides.add(aDirX, aDirY, bDirX, bDirY, atZero, len[i] - atZero);
                 sides.homogeneous++;
             } else {
@@ -507,42 +535,54 @@ public final class RingPlan {
         return new double[][] {qx, qy};
     }
 
-    private static double sourceAzimuth(SideMatching m, int i) {
-        // pieces of one source side: walk back to the piece that starts at an original vertex
-        int na = m.sizeA();
-        int start = i;
-        int guard = 0;
-        while (m.isInserted(start) && m.sourceSideA((start - 1 + na) % na) == m.sourceSideA(i) && guard++ < na) {
-            start = (start - 1 + na) % na;
-        }
-        int end = (i + 1) % na;
-        guard = 0;
-        while (m.isInserted(end) && m.sourceSideA(end) == m.sourceSideA(i) && guard++ < na) {
-            end = (end + 1) % na;
-        }
-        Coordinate s = m.vertexA(start);
-        Coordinate e = m.vertexA(end);
-        return Math.atan2(e.y - s.y, e.x - s.x);
-    }
-
+    /**
+     * The vertex of a (not an inserted split point) nearest to the anchor, else to the centre or (NEAREST) to its
+     * place in b, by {@link Math#hypot} as {@code Coordinate.distance} has it, the first of equals. hypot is within
+     * an ulp of the exact distance and the plain square of the same differences within two roundings of its square,
+     * so a vertex whose square exceeds the least by a relative 1e-12 (and an absolute {@code Double.MIN_NORMAL} for
+     * underflow) is farther by hypot as well: only the others are compared by hypot, the same choice.
+     */
     private static int choosePin(SideMatching m, Coordinate anchor, Pin rule, Coordinate centre, int[] planIndexOfA,
             double[] qx, double[] qy) {
-        int best = -1;
-        double bestD = Double.POSITIVE_INFINITY;
-        for (int i = 0; i < m.sizeA(); i++) {
+        int na = m.sizeA();
+        double[] dx = new double[na];
+        double[] dy = new double[na];
+        double[] sq = new double[na];
+        double least = Double.POSITIVE_INFINITY;
+        for (int i = 0; i < na; i++) {
             if (m.isInserted(i)) {
                 continue;
             }
             Coordinate v = m.vertexA(i);
-            double d;
+            double tx;
+            double ty;
             if (anchor != null) {
-                d = v.distance(anchor);
+                tx = anchor.x;
+                ty = anchor.y;
             } else if (rule == Pin.CENTRE) {
-                d = v.distance(centre);
+                tx = centre.x;
+                ty = centre.y;
             } else {
                 int plan = planIndexOfA[i];
-                d = Math.hypot(v.x - qx[plan], v.y - qy[plan]);
+                tx = qx[plan];
+                ty = qy[plan];
             }
+            dx[i] = v.x - tx;
+            dy[i] = v.y - ty;
+            sq[i] = dx[i] * dx[i] + dy[i] * dy[i];
+            if (sq[i] < least) { // (not Math.min: a NaN square must not hide the others)
+                least = sq[i];
+            }
+        }
+        double bound = least * (1 + 1e-12) + Double.MIN_NORMAL;
+        int best = -1;
+        double bestD = Double.POSITIVE_INFINITY;
+        for (int i = 0; i < na; i++) {
+            // (a square that overflowed is asked of hypot, which does not overflow)
+            if (m.isInserted(i) || !(sq[i] <= bound || sq[i] == Double.POSITIVE_INFINITY)) {
+                continue;
+            }
+            double d = Math.hypot(dx[i], dy[i]);
             if (d < bestD) {
                 bestD = d;
                 best = i;

@@ -36,21 +36,33 @@ public final class SideInterpolation {
             throw new IllegalArgumentException("b side length must be non-negative, not " + bLength);
         }
         InputChecks.g(g);
-        double same = 0;
         for (int i = 0; i < lengths.length; i++) {
             if (!(lengths[i] >= 0)) {
                 throw new IllegalArgumentException("side " + i + " has a negative length " + lengths[i]);
             }
+        }
+        double[] out = new double[lengths.length];
+        lengths(lengths, homogeneous, 0, lengths.length, bLength, g, out);
+        return out;
+    }
+
+    /**
+     * {@link #lengths(double[], boolean[], double, double)} of the sides from .. to − 1 of the arrays, into the same
+     * places of out, unchecked (the caller's lengths are distances, its g in [0, 1]): the same arithmetic, without
+     * the copies.
+     */
+    static void lengths(double[] lengths, boolean[] homogeneous, int from, int to, double bLength, double g,
+            double[] out) {
+        double same = 0;
+        for (int i = from; i < to; i++) {
             if (homogeneous[i]) {
                 same += lengths[i];
             }
         }
-        double[] out = new double[lengths.length];
-        for (int i = 0; i < lengths.length; i++) {
+        for (int i = from; i < to; i++) {
             out[i] = homogeneous[i] && same > 0
                     ? lengths[i] + (1 - g) * (lengths[i] / same) * (bLength - same) // eq. 12, 13
                     : g * lengths[i]; // eq. 10
         }
-        return out;
     }
 }

@@ -1,5 +1,6 @@
 package org.tafbm.construction;
 
+import org.locationtech.jts.algorithm.CGAlgorithmsDD;
 import org.locationtech.jts.algorithm.Orientation;
 import org.locationtech.jts.algorithm.PointLocation;
 import org.locationtech.jts.geom.Coordinate;
@@ -369,6 +370,75 @@ public final class Validity {
         return inBoxes ? SIMPLE : OUT_OF_BOX;
     }
 
+    /**
+     * {@link #isSimpleCcwRingInBoxes(Coordinate[], double, double, float[], byte[])} of the closed ring through the
+     * n vertices given as x, y pairs in xy (the ring's closing vertex is vertex 0 again): the same verdict from the
+     * same arithmetic, without the ring's coordinates (JTS's {@link Orientation#index} is
+     * {@code CGAlgorithmsDD.orientationIndex} of the points' x and y, asked here directly).
+     *
+     * @param xy the open ring's vertices, x and y of vertex v at 2v and 2v + 1 (at least 2 n values)
+     * @param n the number of vertices
+     * @param ox the boxes' origin's x
+     * @param oy the boxes' origin's y
+     * @param boxes the float boxes of {@link #encodeBoxes}
+     * @param pairs the pairs of non-adjacent sides to test, flattened unsigned bytes
+     * @return {@link #SIMPLE}, {@link #NOT_SIMPLE} or {@link #OUT_OF_BOX}
+     */
+    public static int isSimpleCcwRingInBoxes(double[] xy, int n, double ox, double oy, float[] boxes,
+            byte[] pairs) {
+        if (n < 3) {
+            return NOT_SIMPLE;
+        }
+        boolean inBoxes = true;
+        double s = 0; // twice the signed area, summed as Rings.signedArea does
+        double x0 = xy[0];
+        double y0 = xy[1];
+        double px = x0;
+        double py = y0;
+        double qx = xy[2];
+        double qy = xy[3];
+        for (int i = 0; i < n; i++) {
+            int t = i + 2 < n ? i + 2 : i + 2 - n; // the closed ring's r[i + 2], or r[1] past its closing vertex
+            double tx = xy[2 * t];
+            double ty = xy[2 * t + 1];
+            double dx = px - ox;
+            double dy = py - oy;
+            inBoxes &= !(dx < boxes[4 * i] | dy < boxes[4 * i + 1] | dx > boxes[4 * i + 2] | dy > boxes[4 * i + 3]);
+            if (px == qx && py == qy || foldsBack(qx - px, qy - py, tx - qx, ty - qy)
+                    && CGAlgorithmsDD.orientationIndex(px, py, qx, qy, tx, ty) == Orientation.COLLINEAR) {
+                return NOT_SIMPLE;
+            }
+            s += (px - x0) * (qy - y0) - (qx - x0) * (py - y0);
+            px = qx;
+            py = qy;
+            qx = tx;
+            qy = ty;
+        }
+        if (!(s / 2 > 0)) {
+            return NOT_SIMPLE;
+        }
+        for (int k = 0; k < pairs.length; k += 2) {
+            int i = pairs[k] & 0xff;
+            int j = pairs[k + 1] & 0xff;
+            int i1 = i + 1 < n ? i + 1 : 0;
+            int j1 = j + 1 < n ? j + 1 : 0;
+            double p0x = xy[2 * i];
+            double p0y = xy[2 * i + 1];
+            double p1x = xy[2 * i1];
+            double p1y = xy[2 * i1 + 1];
+            double q0x = xy[2 * j];
+            double q0y = xy[2 * j + 1];
+            double q1x = xy[2 * j1];
+            double q1y = xy[2 * j1 + 1];
+            if (!(Math.max(q0x, q1x) < Math.min(p0x, p1x) | Math.min(q0x, q1x) > Math.max(p0x, p1x)
+                    | Math.max(q0y, q1y) < Math.min(p0y, p1y) | Math.min(q0y, q1y) > Math.max(p0y, p1y))
+                    && intersects(p0x, p0y, p1x, p1y, q0x, q0y, q1x, q1y)) {
+                return NOT_SIMPLE;
+            }
+        }
+        return inBoxes ? SIMPLE : OUT_OF_BOX;
+    }
+
     /** Whether any listed pair of sides (flattened unsigned byte indices) meets. */
     private static boolean anyPairMeets(Coordinate[] r, byte[] pairs) {
         for (int k = 0; k < pairs.length; k += 2) {
@@ -520,34 +590,42 @@ public final class Validity {
      * is affine along the other segment and so strictly signed there (the full test would find no contact either).
      */
     static boolean intersects(Coordinate p0, Coordinate p1, Coordinate q0, Coordinate q1) {
-        int o1 = Orientation.index(p0, p1, q0);
-        int o2 = Orientation.index(p0, p1, q1);
+        return intersects(p0.x, p0.y, p1.x, p1.y, q0.x, q0.y, q1.x, q1.y);
+    }
+
+    /**
+     * {@link #intersects(Coordinate, Coordinate, Coordinate, Coordinate)} of the points' x and y
+     * ({@link Orientation#index} is {@code CGAlgorithmsDD.orientationIndex} of them).
+     */
+    static boolean intersects(double p0x, double p0y, double p1x, double p1y, double q0x, double q0y, double q1x,
+            double q1y) {
+        int o1 = CGAlgorithmsDD.orientationIndex(p0x, p0y, p1x, p1y, q0x, q0y);
+        int o2 = CGAlgorithmsDD.orientationIndex(p0x, p0y, p1x, p1y, q1x, q1y);
         if (o1 * o2 > 0) {
             return false;
         }
-        int o3 = Orientation.index(q0, q1, p0);
-        int o4 = Orientation.index(q0, q1, p1);
+        int o3 = CGAlgorithmsDD.orientationIndex(q0x, q0y, q1x, q1y, p0x, p0y);
+        int o4 = CGAlgorithmsDD.orientationIndex(q0x, q0y, q1x, q1y, p1x, p1y);
         if (o3 * o4 > 0) {
             return false;
         }
         if (o1 * o2 < 0 && o3 * o4 < 0) {
             return true;
         }
-        if (o1 == 0 && onSegment(p0, p1, q0)) {
+        if (o1 == 0 && onSegment(p0x, p0y, p1x, p1y, q0x, q0y)) {
             return true;
         }
-        if (o2 == 0 && onSegment(p0, p1, q1)) {
+        if (o2 == 0 && onSegment(p0x, p0y, p1x, p1y, q1x, q1y)) {
             return true;
         }
-        if (o3 == 0 && onSegment(q0, q1, p0)) {
+        if (o3 == 0 && onSegment(q0x, q0y, q1x, q1y, p0x, p0y)) {
             return true;
         }
-        return o4 == 0 && onSegment(q0, q1, p1);
+        return o4 == 0 && onSegment(q0x, q0y, q1x, q1y, p1x, p1y);
     }
 
-    private static boolean onSegment(Coordinate a, Coordinate b, Coordinate c) {
-        return Math.min(a.x, b.x) <= c.x && c.x <= Math.max(a.x, b.x)
-                && Math.min(a.y, b.y) <= c.y && c.y <= Math.max(a.y, b.y);
+    private static boolean onSegment(double ax, double ay, double bx, double by, double cx, double cy) {
+        return Math.min(ax, bx) <= cx && cx <= Math.max(ax, bx) && Math.min(ay, by) <= cy && cy <= Math.max(ay, by);
     }
 
     /**

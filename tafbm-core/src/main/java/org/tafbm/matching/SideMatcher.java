@@ -235,7 +235,33 @@ public final class SideMatcher {
                 hom[i] = Math.abs(wrap(alpha + rotation - beta)) <= angleTolerance; // eq. 7, after rotation
             }
         }
-        return new SideMatching(cut.vertices, cut.source, cut.inserted, bv, j0, cut.split, subset, hom, rotation);
+        return new SideMatching(cut.vertices, cut.source, cut.inserted, bv, j0, cut.split, subset, hom, rotation,
+                new double[][] {pieceLengths(cut, lenA), pieceDirections(cut, dirA), lenB, dirB});
+    }
+
+    /**
+     * Each side of the cut ring's length, its vertices' distance: a's side's where neither end is a split point
+     * inserted inside a side (then the piece is that whole side, between the same two vertices of a).
+     */
+    private static double[] pieceLengths(Cut cut, double[] lenA) {
+        int na = cut.vertices.length;
+        double[] len = new double[na];
+        for (int i = 0; i < na; i++) {
+            int next = i + 1 < na ? i + 1 : 0;
+            len[i] = !cut.inserted[i] && !cut.inserted[next] ? lenA[cut.source[i]]
+                    : cut.vertices[i].distance(cut.vertices[next]);
+        }
+        return len;
+    }
+
+    /** Each side of the cut ring's direction: that of the side of a it lies on, from a's vertex to the next. */
+    private static double[] pieceDirections(Cut cut, double[] dirA) {
+        int na = cut.vertices.length;
+        double[] dir = new double[na];
+        for (int i = 0; i < na; i++) {
+            dir[i] = dirA[cut.source[i]];
+        }
+        return dir;
     }
 
     /**
@@ -386,7 +412,18 @@ public final class SideMatcher {
 
     /** An angle wrapped into (−π, π]. */
     public static double wrap(double angle) {
-        double w = Math.IEEEremainder(angle, 2 * Math.PI);
+        double w;
+        double a = Math.abs(angle);
+        if (a <= Math.PI) {
+            w = angle; // IEEEremainder's quotient rounds to 0 (a tie at |angle| = π to the even 0): angle itself
+        } else if (a <= 4 * Math.PI && a - 2 * Math.PI < Math.PI && a != 2 * Math.PI) {
+            // the quotient rounds to ±1, and the remainder angle ∓ 2π is exact (Sterbenz: π < a ≤ 2·2π), so this
+            // is IEEEremainder's value without its cost (a native call); at a = 2π its sign would differ
+            double d = a - 2 * Math.PI;
+            w = angle > 0 ? d : -d;
+        } else {
+            w = Math.IEEEremainder(angle, 2 * Math.PI);
+        }
         return w <= -Math.PI ? w + 2 * Math.PI : w;
     }
 

@@ -23,9 +23,19 @@ public final class SideMatching {
     private final boolean[] homogeneous;
     private final double rotation;
     private final int startB;
+    /** Per side of a (split points included), its length and its source side's direction. */
+    private final double[] lengthA;
+    private final double[] directionA;
+    /** Per side of b, its length and direction. */
+    private final double[] lengthB;
+    private final double[] directionB;
 
     SideMatching(Coordinate[] a, int[] aSource, boolean[] inserted, Coordinate[] b, int startB, int[] split,
-            int[] subset, boolean[] homogeneous, double rotation) {
+            int[] subset, boolean[] homogeneous, double rotation, double[][] sides) {
+        this.lengthA = sides[0];
+        this.directionA = sides[1];
+        this.lengthB = sides[2];
+        this.directionB = sides[3];
         this.rotation = rotation;
         this.startB = startB;
         this.a = a;
@@ -90,6 +100,33 @@ public final class SideMatching {
      */
     public int split(int j) {
         return j == b.length ? a.length : split[j];
+    }
+
+    /**
+     * The length of a's side i, from vertex i to vertex i + 1 (mod {@link #sizeA()}): their distance, as
+     * {@code vertexA(i).distance(vertexA(i + 1))} gives it.
+     */
+    public double lengthA(int i) {
+        return lengthA[i];
+    }
+
+    /**
+     * The direction (radians, as {@link Math#atan2} gives it) of the side of the original a ring that side i of a
+     * lies on, from its start vertex to its end vertex: the pieces of one side share it, so they are exactly
+     * parallel.
+     */
+    public double directionA(int i) {
+        return directionA[i];
+    }
+
+    /** The length of b's side j, from vertex j to vertex j + 1 (mod {@link #sizeB()}), as Coordinate.distance has it. */
+    public double lengthB(int j) {
+        return lengthB[j];
+    }
+
+    /** The direction of b's side j, from vertex j to vertex j + 1 (radians, as {@link Math#atan2} gives it). */
+    public double directionB(int j) {
+        return directionB[j];
     }
 
     /** The b side (= subset) that a's side i belongs to. */

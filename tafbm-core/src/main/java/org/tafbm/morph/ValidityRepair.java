@@ -91,13 +91,13 @@ final class ValidityRepair {
 
     /**
      * Whether the shell's construction is simple at every probe (a cheap plan-time check; evaluate checks all):
-     * {@link RingPlan#isSimple}, the exact decision of {@link Validity#isSimpleShell} that tests only the side
-     * pairs whose plan-time boxes meet while every vertex is in its box.
+     * {@link RingPlan#isSimpleAt} ({@link RingPlan#isSimple} of {@link RingPlan#at}), the exact decision of
+     * {@link Validity#isSimpleShell} that tests only the side pairs whose plan-time boxes meet while every vertex is
+     * in its box.
      */
     static boolean probesValid(RingPlan plan, GeometryFactory factory) {
         for (double g : PROBES) {
-            Coordinate[] c = plan.at(g);
-            if (c == null || !plan.isSimple(c, factory)) {
+            if (!plan.isSimpleAt(g, factory)) { // at(g) != null && isSimple(at(g)), mostly without the coordinates
                 return false;
             }
         }

@@ -50,4 +50,91 @@ class RingPlanTest {
         assertThat(IsValidOp.isValid(NlsPairs.FACTORY.createPolygon(r))).isFalse();
         assertThat(plan.isSimple(r, NlsPairs.FACTORY)).isFalse();
     }
+
+    /**
+     * isSimpleAt (the probes' test, made from the plan's vertices without a ring where it can) gives the decision of
+     * at(g) and isSimple on every shell of the real set over the sweep, and the real set exercises both its ways: the
+     * ring outside its boxes (asked of at and isSimple) and at(g) null.
+     */
+    @Test
+    void isSimpleAtDecidesAsAtAndIsSimple() {
+        int simple = 0;
+        int notSimple = 0;
+        for (NlsPairs.Pair p : NlsPairs.all()) {
+            RingPlan plan = plan(p);
+            for (int k = 1; k < 100; k++) {
+                double g = k / 100.0;
+                Coordinate[] r = plan.at(g);
+                boolean expected = r != null && plan.isSimple(r, NlsPairs.FACTORY);
+                assertThat(plan.isSimpleAt(g, NlsPairs.FACTORY)).as(p.id() + " at g=" + g).isEqualTo(expected);
+                if (expected) {
+                    simple++;
+                } else {
+                    notSimple++;
+                }
+            }
+        }
+        assertThat(simple).isGreaterThan(56_000);
+        assertThat(notSimple).isPositive();
+    }
+
+    /**
+     * The double-array in-box test gives the Coordinate form's verdict, on the real shells at g = 0.5 and on the
+     * same rings with two far-apart vertices swapped (sides cross, vertices leave their boxes), with every pair of
+     * non-adjacent sides listed and with none.
+     */
+    @Test
+    void inBoxTestOfPairsAgreesWithTheCoordinateForm() {
+        int compared = 0;
+        for (NlsPairs.Pair p : NlsPairs.all()) {
+            Coordinate[] r = plan(p).at(0.5);
+            if (r == null || r.length > Validity.SCAN_LIMIT + 1) {
+                continue;
+            }
+            int n = r.length - 1;
+            double ox = r[0].x;
+            double oy = r[0].y;
+            double[] box = new double[4 * n];
+            for (int v = 0; v < n; v++) {
+                // boxes around the vertex of the unswapped ring, a quarter of the ring's size wide
+                double w = 0.25 * NlsPairs.FACTORY.createPolygon(r).getEnvelopeInternal().getWidth();
+                box[4 * v] = r[v].x - w;
+                box[4 * v + 1] = r[v].y - w;
+                box[4 * v + 2] = r[v].x + w;
+                box[4 * v + 3] = r[v].y + w;
+            }
+            float[] boxes = Validity.encodeBoxes(box, ox, oy);
+            byte[] all = allPairs(n);
+            for (boolean swapped : new boolean[] {false, true}) {
+                Coordinate[] ring = r.clone();
+                if (swapped) {
+                    Coordinate t = ring[1];
+                    ring[1] = ring[n / 2];
+                    ring[n / 2] = t;
+                }
+                double[] xy = new double[2 * n];
+                for (int v = 0; v < n; v++) {
+                    xy[2 * v] = ring[v].x;
+                    xy[2 * v + 1] = ring[v].y;
+                }
+                for (byte[] pairs : new byte[][] {all, new byte[0]}) {
+                    assertThat(Validity.isSimpleCcwRingInBoxes(xy, n, ox, oy, boxes, pairs)).as(p.id())
+                            .isEqualTo(Validity.isSimpleCcwRingInBoxes(ring, ox, oy, boxes, pairs));
+                    compared++;
+                }
+            }
+        }
+        assertThat(compared).isGreaterThan(2_000);
+    }
+
+    private static byte[] allPairs(int n) {
+        java.io.ByteArrayOutputStream out = new java.io.ByteArrayOutputStream();
+        for (int i = 0; i < n; i++) {
+            for (int j = i + 2; j < (i == 0 ? n - 1 : n); j++) {
+                out.write(i);
+                out.write(j);
+            }
+        }
+        return out.toByteArray();
+    }
 }

@@ -195,4 +195,72 @@ class SideMatcherTest {
         assertThatThrownBy(() -> new SideMatcher(0, 20)).hasMessageContaining("radius");
         assertThatThrownBy(() -> new SideMatcher(1, 90)).hasMessageContaining("Angle tolerance");
     }
+
+    /** wrap as it is defined, by IEEEremainder (the reference for the shortcut it takes). */
+    private static double wrapByRemainder(double angle) {
+        double w = Math.IEEEremainder(angle, 2 * Math.PI);
+        return w <= -Math.PI ? w + 2 * Math.PI : w;
+    }
+
+    /**
+     * wrap gives IEEEremainder's value to the bit (its shortcut for |angle| in (π, 3π) included) at the edges of
+     * that range, their neighbouring doubles, ±0, ±2π (where the remainder's sign follows the angle), ±3π (a tie),
+     * beyond, and on a seeded sweep of (−5π, 5π).
+     */
+    @Test
+    void wrapIsIeeeRemainderToTheBit() {
+        java.util.List<Double> angles = new java.util.ArrayList<>();
+        double pi = Math.PI;
+        for (double edge : new double[] {0, pi, 2 * pi, 3 * pi, 2 * pi + pi, 4 * pi, 5 * pi, 1e300}) {
+            for (double e : new double[] {edge, -edge}) {
+                angles.add(e);
+                angles.add(Math.nextUp(e));
+                angles.add(Math.nextDown(e));
+            }
+        }
+        angles.add(Double.NaN);
+        angles.add(Double.POSITIVE_INFINITY);
+        java.util.Random random = new java.util.Random(13);
+        for (int k = 0; k < 100_000; k++) {
+            angles.add((random.nextDouble() * 10 - 5) * pi);
+        }
+        for (double a : angles) {
+            assertThat(Double.doubleToRawLongBits(SideMatcher.wrap(a))).as("wrap(" + a + ")")
+                    .isEqualTo(Double.doubleToRawLongBits(wrapByRemainder(a)));
+        }
+    }
+
+    /**
+     * The sides' lengths and directions the matching hands on are those of its vertices, to the bit: lengthA(i) the
+     * distance of vertices i and i + 1, directionA(i) the atan2 direction of the whole side of a that side i lies on
+     * (split pieces share it), lengthB and directionB b's; on every shell pair of the real set, whose matchings
+     * cut sides at split points.
+     */
+    @Test
+    void sideLengthsAndDirectionsAreTheVertices() {
+        int inserted = 0;
+        for (org.tafbm.testdata.NlsPairs.Pair p : org.tafbm.testdata.NlsPairs.all()) {
+            Coordinate[] a = Rings.cleanCcw(p.detailed().getExteriorRing());
+            Coordinate[] b = Rings.cleanCcw(p.generalized().getExteriorRing());
+            SideMatching m = SideMatcher.match(a, b, 0.5 * Math.sqrt(p.generalized().getArea()), 20);
+            int na = m.sizeA();
+            for (int i = 0; i < na; i++) {
+                Coordinate s = a[m.sourceSideA(i)];
+                Coordinate e = a[(m.sourceSideA(i) + 1) % a.length];
+                assertThat(m.lengthA(i)).as(p.id() + " side " + i)
+                        .isEqualTo(m.vertexA(i).distance(m.vertexA((i + 1) % na)));
+                assertThat(Double.doubleToRawLongBits(m.directionA(i))).as(p.id() + " side " + i)
+                        .isEqualTo(Double.doubleToRawLongBits(Math.atan2(e.y - s.y, e.x - s.x)));
+                inserted += m.isInserted(i) ? 1 : 0;
+            }
+            for (int j = 0; j < m.sizeB(); j++) {
+                Coordinate s = m.vertexB(j);
+                Coordinate e = m.vertexB((j + 1) % m.sizeB());
+                assertThat(m.lengthB(j)).isEqualTo(s.distance(e));
+                assertThat(Double.doubleToRawLongBits(m.directionB(j)))
+                        .isEqualTo(Double.doubleToRawLongBits(Math.atan2(e.y - s.y, e.x - s.x)));
+            }
+        }
+        assertThat(inserted).isPositive();
+    }
 }
