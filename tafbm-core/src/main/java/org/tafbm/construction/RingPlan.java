@@ -87,7 +87,7 @@ public final class RingPlan {
         emit = new boolean[n];
         int count = 0;
         for (int i = 0; i < n; i++) {
-            int next = (i + 1) % n;
+            int next = i + 1 < n ? i + 1 : 0;
             // the vertex at the end of side i is collinear at every g when both sides turn alike
             boolean same = dirAx[i] == dirAx[next] && dirAy[i] == dirAy[next] && dirBx[i] == dirBx[next]
                     && dirBy[i] == dirBy[next];
@@ -135,7 +135,7 @@ public final class RingPlan {
         double[] r = new double[2 * n];
         double[] prev = null;
         for (double g : SAMPLES) {
-            if (walk(g, r) != REGULAR) {
+            if (at(g, r) != outCount) { // null, or sides vanished
                 return null;
             }
             for (int v = 0; v < n; v++) {
@@ -170,19 +170,26 @@ public final class RingPlan {
         return box;
     }
 
-    /** {@link #walk}: at(g) is null (a side would flip). */
-    private static final int FLIPPED = -1;
-    /** {@link #walk}: at(g) has not the regular {@code outCount + 1} coordinates (sides vanished). */
-    private static final int IRREGULAR = 0;
-    /** {@link #walk}: at(g) has the regular coordinates, the vertices written. */
-    private static final int REGULAR = 1;
+    /**
+     * The most vertices {@link #at(double, double[])} writes: the regular vertex count of the rings at 0 &lt; g &lt; 1
+     * (at(g)'s ring has one more coordinate, the closing one, unless sides vanished there).
+     *
+     * @return the number of open vertices of a regular ring
+     */
+    public int maxVertices() {
+        return outCount;
+    }
 
     /**
-     * The open vertices {@link #at} gives at g, as x, y pairs into xy (2 outCount values), with the same arithmetic:
-     * {@link #REGULAR} when at(g)'s ring has the regular {@code outCount + 1} coordinates (then xy holds all but its
-     * closing one), {@link #FLIPPED} when at(g) is null, else {@link #IRREGULAR}.
+     * {@link #at(double)} without the ring's coordinates: its vertices but the closing one (a copy of the first) as
+     * x, y pairs into xy, the same values, with the same arithmetic. Allocates nothing (but the working array
+     * {@link #at(double)} uses too).
+     *
+     * @param g in (0, 1), as for {@link #at(double)}
+     * @param xy room for {@code 2 * maxVertices()} values: x of vertex v at 2v, y at 2v + 1
+     * @return the number of vertices written (at(g)'s length less one), or −1 where at(g) is null
      */
-    private int walk(double g, double[] xy) {
+    public int at(double g, double[] xy) {
         int n = sides;
         double h = 1 - g;
         double[] u = firstPass(g, h);
@@ -200,7 +207,7 @@ public final class RingPlan {
             double l = u[3 * i + 2];
             double corrected = l * (1 - (ux * cx + uy * cy));
             if (l > 0 && !(corrected > 0)) {
-                return FLIPPED;
+                return -1;
             }
             x += corrected * ux;
             y += corrected * uy;
@@ -214,16 +221,19 @@ public final class RingPlan {
             }
             startWritten = emit[i];
         }
-        // at's closed(): the ring is regular only when all outCount vertices are written and none merge at the end
-        return written == outCount && !(written > 1 && Math.abs(xy[2 * written - 2] - xy[0])
-                + Math.abs(xy[2 * written - 1] - xy[1]) < tiny) ? REGULAR : IRREGULAR;
+        // as closed(): the vertices that merged into the start at the end are dropped
+        int m = written;
+        while (m > 1 && Math.abs(xy[2 * m - 2] - xy[0]) + Math.abs(xy[2 * m - 1] - xy[1]) < tiny) {
+            m--;
+        }
+        return m;
     }
 
     /** Each output side's box (the union of its end vertices' boxes; side i runs from vertex i to i + 1 mod n). */
     private static double[] sideBoxes(double[] box, int n) {
         double[] side = new double[4 * n];
         for (int i = 0; i < n; i++) {
-            int i1 = (i + 1) % n;
+            int i1 = i + 1 < n ? i + 1 : 0;
             side[4 * i] = Math.min(box[4 * i], box[4 * i1]);
             side[4 * i + 1] = Math.min(box[4 * i + 1], box[4 * i1 + 1]);
             side[4 * i + 2] = Math.max(box[4 * i + 2], box[4 * i1 + 2]);
@@ -281,11 +291,11 @@ public final class RingPlan {
     public boolean isSimpleAt(double g, org.locationtech.jts.geom.GeometryFactory factory) {
         if (boxes != null) {
             double[] xy = new double[2 * outCount];
-            int walked = walk(g, xy);
-            if (walked == FLIPPED) {
+            int written = at(g, xy);
+            if (written < 0) {
                 return false;
             }
-            if (walked == REGULAR) {
+            if (written == outCount) {
                 int verdict = Validity.isSimpleCcwRingInBoxes(xy, outCount, pinAx, pinAy, boxes, candidates);
                 if (verdict != Validity.OUT_OF_BOX) {
                     return verdict == Validity.SIMPLE;

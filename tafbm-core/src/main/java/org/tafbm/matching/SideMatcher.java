@@ -125,7 +125,7 @@ public final class SideMatcher {
         double origin = pos[j0];
         double[] t = new double[m];
         for (int jj = 0; jj < m; jj++) {
-            double v = pos[(j0 + jj) % m] - origin;
+            double v = pos[next(j0 + jj - 1, m)] - origin;
             if (v < 0) {
                 v += perimeter;
             }
@@ -143,7 +143,7 @@ public final class SideMatcher {
     private static void sides(Coordinate[] r, double[] len, double[] dir) {
         for (int i = 0; i < r.length; i++) {
             Coordinate p = r[i];
-            Coordinate q = r[(i + 1) % r.length];
+            Coordinate q = r[next(i, r.length)];
             len[i] = p.distance(q);
             dir[i] = Math.atan2(q.y - p.y, q.x - p.x);
         }
@@ -196,12 +196,17 @@ public final class SideMatcher {
         }
     }
 
+    /** (i + 1) mod n for 0 &le; i &lt; 2n − 1, without a division. */
+    private static int next(int i, int n) {
+        return i + 1 < n ? i + 1 : i + 1 - n;
+    }
+
     private static void checkRing(Coordinate[] r, String what) {
         if (r == null || r.length < 3) {
             throw new IllegalArgumentException("Ring " + what + " needs at least 3 vertices");
         }
         for (int i = 0; i < r.length; i++) {
-            if (r[i].equals2D(r[(i + 1) % r.length])) {
+            if (r[i].equals2D(r[next(i, r.length)])) {
                 throw new IllegalArgumentException("Ring " + what + " repeats vertex " + i
                         + " (or is closed): give it open and without repeated points, as Rings.cleanCcw does");
             }
@@ -217,7 +222,7 @@ public final class SideMatcher {
         Cut cut = Cut.of(a, cum, origin, t, eps);
         Coordinate[] bv = new Coordinate[m];
         for (int j = 0; j < m; j++) {
-            bv[j] = b[(j0 + j) % m].copy();
+            bv[j] = b[next(j0 + j - 1, m)].copy();
         }
         int na = cut.vertices.length;
         int[] subset = new int[na];
@@ -306,7 +311,7 @@ public final class SideMatcher {
                 at[size++] = 0.0;
             }
             for (int step = 0; step <= n; step++) {
-                double vr = step < n ? rel[(first + step) % n] : perimeter;
+                double vr = step < n ? rel[next(first + step - 1, n)] : perimeter;
                 // split points strictly before this vertex, inserted inside the side that leads to it
                 while (jj < m && t[jj] < vr - eps) {
                     double tj = t[jj];
@@ -324,7 +329,7 @@ public final class SideMatcher {
                 if (step == n) {
                     break;
                 }
-                int side = (first + step) % n;
+                int side = next(first + step - 1, n);
                 verts[size] = a[side].copy();
                 source[size] = side;
                 inserted[size] = false;

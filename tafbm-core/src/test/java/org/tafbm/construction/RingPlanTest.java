@@ -52,6 +52,39 @@ class RingPlanTest {
     }
 
     /**
+     * at(g, xy) writes at(g)'s ring less its closing coordinate, to the bit, and −1 exactly where at(g) is null, on
+     * every shell of the real set over the sweep, where rings with vanished sides (fewer vertices) occur too.
+     */
+    @Test
+    void atIntoAnArrayIsAtWithoutCoordinates() {
+        int shorter = 0;
+        int rings = 0;
+        for (NlsPairs.Pair p : NlsPairs.all()) {
+            RingPlan plan = plan(p);
+            double[] xy = new double[2 * plan.maxVertices()];
+            for (int k = 0; k <= 1000; k++) {
+                double g = k == 0 ? 1e-9 : k == 1000 ? 1 - 1e-9 : k / 1000.0;
+                Coordinate[] r = plan.at(g);
+                int n = plan.at(g, xy);
+                if (r == null) {
+                    assertThat(n).as(p.id() + " at g=" + g).isEqualTo(-1);
+                    continue;
+                }
+                assertThat(n).as(p.id() + " at g=" + g).isEqualTo(r.length - 1);
+                for (int v = 0; v < n; v++) {
+                    assertThat(Double.doubleToRawLongBits(xy[2 * v])).isEqualTo(Double.doubleToRawLongBits(r[v].x));
+                    assertThat(Double.doubleToRawLongBits(xy[2 * v + 1]))
+                            .isEqualTo(Double.doubleToRawLongBits(r[v].y));
+                }
+                shorter += n < plan.maxVertices() ? 1 : 0;
+                rings++;
+            }
+        }
+        assertThat(rings).isGreaterThan(500_000);
+        assertThat(shorter).isPositive();
+    }
+
+    /**
      * isSimpleAt (the probes' test, made from the plan's vertices without a ring where it can) gives the decision of
      * at(g) and isSimple on every shell of the real set over the sweep, and the real set exercises both its ways: the
      * ring outside its boxes (asked of at and isSimple) and at(g) null.
