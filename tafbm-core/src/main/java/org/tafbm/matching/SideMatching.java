@@ -119,7 +119,7 @@ public final class SideMatching {
         return directionA[i];
     }
 
-    /** The length of b's side j, from vertex j to vertex j + 1 (mod {@link #sizeB()}), as Coordinate.distance has it. */
+    /** The length of b's side j, from vertex j to vertex j + 1 (mod {@link #sizeB()}), their distance. */
     public double lengthB(int j) {
         return lengthB[j];
     }
