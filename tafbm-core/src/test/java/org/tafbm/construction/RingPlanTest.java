@@ -52,6 +52,34 @@ class RingPlanTest {
     }
 
     /**
+     * The pinned vertex (P2, CENTRE) is the vertex of a nearest the centroid by Coordinate.distance, the first of
+     * equals in the matching's order (the square prefilter of choosePin changes no choice): at g just below 1 the
+     * ring starts there, on every shell of the real set.
+     */
+    @Test
+    void thePinIsTheVertexNearestTheCentreByDistance() {
+        for (NlsPairs.Pair p : NlsPairs.all()) {
+            Coordinate[] a = Rings.cleanCcw(p.detailed().getExteriorRing());
+            Coordinate[] b = Rings.cleanCcw(p.generalized().getExteriorRing());
+            Coordinate centre = p.detailed().getCentroid().getCoordinate();
+            org.tafbm.matching.SideMatching m = SideMatcher.match(a, b, 0.5 * Math.sqrt(p.generalized().getArea()),
+                    20);
+            Coordinate expected = null;
+            double best = Double.POSITIVE_INFINITY;
+            for (int i = 0; i < m.sizeA(); i++) {
+                double d = m.vertexA(i).distance(centre);
+                if (!m.isInserted(i) && d < best) {
+                    best = d;
+                    expected = m.vertexA(i);
+                }
+            }
+            Coordinate[] r = RingPlan.of(m, null, RingPlan.Pin.CENTRE, centre, null).at(1 - 1e-9);
+            assertThat(r).as(p.id()).isNotNull();
+            assertThat(r[0].distance(expected)).as(p.id()).isLessThan(1e-6);
+        }
+    }
+
+    /**
      * at(g, xy) writes at(g)'s ring less its closing coordinate, to the bit, and −1 exactly where at(g) is null, on
      * every shell of the real set over the sweep, where rings with vanished sides (fewer vertices) occur too.
      */
