@@ -71,7 +71,7 @@ public final class RingPlan {
     private final int startB;
     private final int sizeB;
 
-    private RingPlan(Sides sides, int pin, Coordinate pinA, Coordinate pinB, int startB, int sizeB) {
+    private RingPlan(Sides sides, int pin, Coordinate pinA, Coordinate pinB, int startB, int sizeB, boolean boxed) {
         int n = sides.size;
         this.sides = n;
         source = java.util.Arrays.copyOf(sides.source, n);
@@ -117,7 +117,7 @@ public final class RingPlan {
         }
         this.tiny = 1e-9 * perimeter;
         this.homogeneousSides = sides.homogeneous;
-        double[] sampled = count + 1 <= Validity.SCAN_LIMIT + 1 ? sampleBoxes() : null;
+        double[] sampled = boxed && count + 1 <= Validity.SCAN_LIMIT + 1 ? sampleBoxes() : null;
         this.boxes = sampled == null ? null : Validity.encodeBoxes(sampled, pinAx, pinAy);
         this.candidates = sampled == null ? null
                 : candidatePairs(Validity.decodeBoxes(boxes, pinAx, pinAy), count);
@@ -386,6 +386,26 @@ public final class RingPlan {
      * @param shift the translation that was added to b's vertices for matching (removed here again), or null
      */
     public static RingPlan of(SideMatching m, Coordinate anchor, Pin rule, Coordinate centre, Coordinate shift) {
+        return of(m, anchor, rule, centre, shift, true);
+    }
+
+    /**
+     * {@link #of(SideMatching, Coordinate, Pin, Coordinate, Coordinate)}, with the plan-time boxes or without them
+     * (boxed false): then {@link #at} gives the same rings, while {@link #isSimple} and {@link #simplicity} test
+     * every pair of sides (the same decision, never {@link #IN_BOXES}) and {@link #meetingSides} is null, as for a
+     * ring too large for boxes. For a plan that is only evaluated, not tested: the boxes' samples are most of a
+     * plan's making.
+     *
+     * @param m the side matching of a (detailed) to b (generalized)
+     * @param anchor a point of a that should stay put (P3), or null
+     * @param rule the start point rule without anchor
+     * @param centre a's centroid (for {@link Pin#CENTRE})
+     * @param shift the translation that was added to b's vertices for matching (removed here again), or null
+     * @param boxed whether to sample the boxes
+     * @return the plan
+     */
+    public static RingPlan of(SideMatching m, Coordinate anchor, Pin rule, Coordinate centre, Coordinate shift,
+            boolean boxed) {
         int na = m.sizeA();
         double[] len = new double[na];
         double[] alpha = new double[na];
@@ -420,7 +440,7 @@ public final class RingPlan {
         int pinA = choosePin(m, anchor, rule, centre, planIndexOfA, inB[0], inB[1]);
         int pinPlan = planIndexOfA[pinA];
         return new RingPlan(sides, pinPlan, m.vertexA(pinA), new Coordinate(inB[0][pinPlan], inB[1][pinPlan]),
-                m.startB(), nb);
+                m.startB(), nb, boxed);
     }
 
     /**
