@@ -125,7 +125,7 @@ public final class SideMatcher {
         double origin = pos[j0];
         double[] t = new double[m];
         for (int jj = 0; jj < m; jj++) {
-            double v = pos[(j0 + jj) % m] - origin;
+            double v = pos[next(j0 + jj - 1, m)] - origin;
             if (v < 0) {
                 v += perimeter;
             }
@@ -143,7 +143,7 @@ public final class SideMatcher {
     private static void sides(Coordinate[] r, double[] len, double[] dir) {
         for (int i = 0; i < r.length; i++) {
             Coordinate p = r[i];
-            Coordinate q = r[(i + 1) % r.length];
+            Coordinate q = r[next(i, r.length)];
             len[i] = p.distance(q);
             dir[i] = Math.atan2(q.y - p.y, q.x - p.x);
         }
@@ -196,12 +196,17 @@ public final class SideMatcher {
         }
     }
 
+    /** (i + 1) mod n for 0 &le; i &lt; 2n − 1, without a division. */
+    private static int next(int i, int n) {
+        return i + 1 < n ? i + 1 : i + 1 - n;
+    }
+
     private static void checkRing(Coordinate[] r, String what) {
         if (r == null || r.length < 3) {
             throw new IllegalArgumentException("Ring " + what + " needs at least 3 vertices");
         }
         for (int i = 0; i < r.length; i++) {
-            if (r[i].equals2D(r[(i + 1) % r.length])) {
+            if (r[i].equals2D(r[next(i, r.length)])) {
                 throw new IllegalArgumentException("Ring " + what + " repeats vertex " + i
                         + " (or is closed): give it open and without repeated points, as Rings.cleanCcw does");
             }
@@ -217,7 +222,7 @@ public final class SideMatcher {
         Cut cut = Cut.of(a, cum, origin, t, eps);
         Coordinate[] bv = new Coordinate[m];
         for (int j = 0; j < m; j++) {
-            bv[j] = b[(j0 + j) % m].copy();
+            bv[j] = b[next(j0 + j - 1, m)].copy();
         }
         int na = cut.vertices.length;
         int[] subset = new int[na];
@@ -235,7 +240,33 @@ public final class SideMatcher {
                 hom[i] = Math.abs(wrap(alpha + rotation - beta)) <= angleTolerance; // eq. 7, after rotation
             }
         }
-        return new SideMatching(cut.vertices, cut.source, cut.inserted, bv, j0, cut.split, subset, hom, rotation);
+        return new SideMatching(cut.vertices, cut.source, cut.inserted, bv, j0, cut.split, subset, hom, rotation,
+                new double[][] {pieceLengths(cut, lenA), pieceDirections(cut, dirA), lenB, dirB});
+    }
+
+    /**
+     * Each side of the cut ring's length, its vertices' distance: a's side's where neither end is a split point
+     * inserted inside a side (then the piece is that whole side, between the same two vertices of a).
+     */
+    private static double[] pieceLengths(Cut cut, double[] lenA) {
+        int na = cut.vertices.length;
+        double[] len = new double[na];
+        for (int i = 0; i < na; i++) {
+            int next = i + 1 < na ? i + 1 : 0;
+            len[i] = !cut.inserted[i] && !cut.inserted[next] ? lenA[cut.source[i]]
+                    : cut.vertices[i].distance(cut.vertices[next]);
+        }
+        return len;
+    }
+
+    /** Each side of the cut ring's direction: that of the side of a it lies on, from a's vertex to the next. */
+    private static double[] pieceDirections(Cut cut, double[] dirA) {
+        int na = cut.vertices.length;
+        double[] dir = new double[na];
+        for (int i = 0; i < na; i++) {
+            dir[i] = dirA[cut.source[i]];
+        }
+        return dir;
     }
 
     /**
@@ -280,7 +311,7 @@ public final class SideMatcher {
                 at[size++] = 0.0;
             }
             for (int step = 0; step <= n; step++) {
-                double vr = step < n ? rel[(first + step) % n] : perimeter;
+                double vr = step < n ? rel[next(first + step - 1, n)] : perimeter;
                 // split points strictly before this vertex, inserted inside the side that leads to it
                 while (jj < m && t[jj] < vr - eps) {
                     double tj = t[jj];
@@ -298,7 +329,7 @@ public final class SideMatcher {
                 if (step == n) {
                     break;
                 }
-                int side = (first + step) % n;
+                int side = next(first + step - 1, n);
                 verts[size] = a[side].copy();
                 source[size] = side;
                 inserted[size] = false;
@@ -386,7 +417,18 @@ public final class SideMatcher {
 
     /** An angle wrapped into (−π, π]. */
     public static double wrap(double angle) {
-        double w = Math.IEEEremainder(angle, 2 * Math.PI);
+        double w;
+        double a = Math.abs(angle);
+        if (a <= Math.PI) {
+            w = angle; // IEEEremainder's quotient rounds to 0 (a tie at |angle| = π to the even 0): angle itself
+        } else if (a <= 4 * Math.PI && a - 2 * Math.PI < Math.PI && a != 2 * Math.PI) {
+            // the quotient rounds to ±1, and the remainder angle ∓ 2π is exact (Sterbenz: π < a ≤ 2·2π), so this
+            // is IEEEremainder's value without its cost (a native call); at a = 2π its sign would differ
+            double d = a - 2 * Math.PI;
+            w = angle > 0 ? d : -d;
+        } else {
+            w = Math.IEEEremainder(angle, 2 * Math.PI);
+        }
         return w <= -Math.PI ? w + 2 * Math.PI : w;
     }
 

@@ -50,4 +50,187 @@ class RingPlanTest {
         assertThat(IsValidOp.isValid(NlsPairs.FACTORY.createPolygon(r))).isFalse();
         assertThat(plan.isSimple(r, NlsPairs.FACTORY)).isFalse();
     }
+
+    /**
+     * The pinned vertex (P2, CENTRE) is the vertex of a nearest the centroid by Coordinate.distance, the first of
+     * equals in the matching's order (the square prefilter of choosePin changes no choice): at g just below 1 the
+     * ring starts there, on every shell of the real set.
+     */
+    @Test
+    void thePinIsTheVertexNearestTheCentreByDistance() {
+        for (NlsPairs.Pair p : NlsPairs.all()) {
+            Coordinate[] a = Rings.cleanCcw(p.detailed().getExteriorRing());
+            Coordinate[] b = Rings.cleanCcw(p.generalized().getExteriorRing());
+            Coordinate centre = p.detailed().getCentroid().getCoordinate();
+            org.tafbm.matching.SideMatching m = SideMatcher.match(a, b, 0.5 * Math.sqrt(p.generalized().getArea()),
+                    20);
+            Coordinate expected = null;
+            double best = Double.POSITIVE_INFINITY;
+            for (int i = 0; i < m.sizeA(); i++) {
+                double d = m.vertexA(i).distance(centre);
+                if (!m.isInserted(i) && d < best) {
+                    best = d;
+                    expected = m.vertexA(i);
+                }
+            }
+            Coordinate[] r = RingPlan.of(m, null, RingPlan.Pin.CENTRE, centre, null).at(1 - 1e-9);
+            assertThat(r).as(p.id()).isNotNull();
+            assertThat(r[0].distance(expected)).as(p.id()).isLessThan(1e-6);
+        }
+    }
+
+    /**
+     * A plan made without boxes gives the boxed plan's rings to the bit and the same simplicity decisions (never
+     * IN_BOXES, no meeting sides), on every shell of the real set over the sweep.
+     */
+    @Test
+    void anUnboxedPlanEvaluatesAndDecidesAsTheBoxedOne() {
+        int inBoxes = 0;
+        for (NlsPairs.Pair p : NlsPairs.all()) {
+            Coordinate[] a = Rings.cleanCcw(p.detailed().getExteriorRing());
+            Coordinate[] b = Rings.cleanCcw(p.generalized().getExteriorRing());
+            Coordinate centre = p.detailed().getCentroid().getCoordinate();
+            org.tafbm.matching.SideMatching m = SideMatcher.match(a, b, 0.5 * Math.sqrt(p.generalized().getArea()),
+                    20);
+            RingPlan boxed = RingPlan.of(m, null, RingPlan.Pin.CENTRE, centre, null);
+            RingPlan unboxed = RingPlan.of(m, null, RingPlan.Pin.CENTRE, centre, null, false);
+            assertThat(RingPlan.meetingSides(unboxed, false, boxed, false)).isNull();
+            for (int k = 1; k < 100; k++) {
+                double g = k / 100.0;
+                Coordinate[] r = boxed.at(g);
+                Coordinate[] u = unboxed.at(g);
+                if (r == null) {
+                    assertThat(u).as(p.id() + " at g=" + g).isNull();
+                    continue;
+                }
+                assertThat(u).as(p.id() + " at g=" + g).containsExactly(r);
+                int verdict = boxed.simplicity(r, NlsPairs.FACTORY);
+                inBoxes += verdict == RingPlan.IN_BOXES ? 1 : 0;
+                assertThat(unboxed.simplicity(u, NlsPairs.FACTORY)).as(p.id() + " at g=" + g)
+                        .isEqualTo(verdict == RingPlan.NOT_SIMPLE ? RingPlan.NOT_SIMPLE : RingPlan.SIMPLE);
+                assertThat(unboxed.isSimpleAt(g, NlsPairs.FACTORY)).isEqualTo(verdict != RingPlan.NOT_SIMPLE);
+            }
+        }
+        assertThat(inBoxes).isGreaterThan(50_000);
+    }
+
+    /**
+     * at(g, xy) writes at(g)'s ring less its closing coordinate, to the bit, and −1 exactly where at(g) is null, on
+     * every shell of the real set over the sweep, where rings with vanished sides (fewer vertices) occur too.
+     */
+    @Test
+    void atIntoAnArrayIsAtWithoutCoordinates() {
+        int shorter = 0;
+        int rings = 0;
+        for (NlsPairs.Pair p : NlsPairs.all()) {
+            RingPlan plan = plan(p);
+            double[] xy = new double[2 * plan.maxVertices()];
+            for (int k = 0; k <= 1000; k++) {
+                double g = k == 0 ? 1e-9 : k == 1000 ? 1 - 1e-9 : k / 1000.0;
+                Coordinate[] r = plan.at(g);
+                int n = plan.at(g, xy);
+                if (r == null) {
+                    assertThat(n).as(p.id() + " at g=" + g).isEqualTo(-1);
+                    continue;
+                }
+                assertThat(n).as(p.id() + " at g=" + g).isEqualTo(r.length - 1);
+                for (int v = 0; v < n; v++) {
+                    assertThat(Double.doubleToRawLongBits(xy[2 * v])).isEqualTo(Double.doubleToRawLongBits(r[v].x));
+                    assertThat(Double.doubleToRawLongBits(xy[2 * v + 1]))
+                            .isEqualTo(Double.doubleToRawLongBits(r[v].y));
+                }
+                shorter += n < plan.maxVertices() ? 1 : 0;
+                rings++;
+            }
+        }
+        assertThat(rings).isGreaterThan(500_000);
+        assertThat(shorter).isPositive();
+    }
+
+    /**
+     * isSimpleAt (the probes' test, made from the plan's vertices without a ring where it can) gives the decision of
+     * at(g) and isSimple on every shell of the real set over the sweep, and the real set exercises both its ways: the
+     * ring outside its boxes (asked of at and isSimple) and at(g) null.
+     */
+    @Test
+    void isSimpleAtDecidesAsAtAndIsSimple() {
+        int simple = 0;
+        int notSimple = 0;
+        for (NlsPairs.Pair p : NlsPairs.all()) {
+            RingPlan plan = plan(p);
+            for (int k = 1; k < 100; k++) {
+                double g = k / 100.0;
+                Coordinate[] r = plan.at(g);
+                boolean expected = r != null && plan.isSimple(r, NlsPairs.FACTORY);
+                assertThat(plan.isSimpleAt(g, NlsPairs.FACTORY)).as(p.id() + " at g=" + g).isEqualTo(expected);
+                if (expected) {
+                    simple++;
+                } else {
+                    notSimple++;
+                }
+            }
+        }
+        assertThat(simple).isGreaterThan(56_000);
+        assertThat(notSimple).isPositive();
+    }
+
+    /**
+     * The double-array in-box test gives the Coordinate form's verdict, on the real shells at g = 0.5 and on the
+     * same rings with two far-apart vertices swapped (sides cross, vertices leave their boxes), with every pair of
+     * non-adjacent sides listed and with none.
+     */
+    @Test
+    void inBoxTestOfPairsAgreesWithTheCoordinateForm() {
+        int compared = 0;
+        for (NlsPairs.Pair p : NlsPairs.all()) {
+            Coordinate[] r = plan(p).at(0.5);
+            if (r == null || r.length > Validity.SCAN_LIMIT + 1) {
+                continue;
+            }
+            int n = r.length - 1;
+            double ox = r[0].x;
+            double oy = r[0].y;
+            double[] box = new double[4 * n];
+            for (int v = 0; v < n; v++) {
+                // boxes around the vertex of the unswapped ring, a quarter of the ring's size wide
+                double w = 0.25 * NlsPairs.FACTORY.createPolygon(r).getEnvelopeInternal().getWidth();
+                box[4 * v] = r[v].x - w;
+                box[4 * v + 1] = r[v].y - w;
+                box[4 * v + 2] = r[v].x + w;
+                box[4 * v + 3] = r[v].y + w;
+            }
+            float[] boxes = Validity.encodeBoxes(box, ox, oy);
+            byte[] all = allPairs(n);
+            for (boolean swapped : new boolean[] {false, true}) {
+                Coordinate[] ring = r.clone();
+                if (swapped) {
+                    Coordinate t = ring[1];
+                    ring[1] = ring[n / 2];
+                    ring[n / 2] = t;
+                }
+                double[] xy = new double[2 * n];
+                for (int v = 0; v < n; v++) {
+                    xy[2 * v] = ring[v].x;
+                    xy[2 * v + 1] = ring[v].y;
+                }
+                for (byte[] pairs : new byte[][] {all, new byte[0]}) {
+                    assertThat(Validity.isSimpleCcwRingInBoxes(xy, n, ox, oy, boxes, pairs)).as(p.id())
+                            .isEqualTo(Validity.isSimpleCcwRingInBoxes(ring, ox, oy, boxes, pairs));
+                    compared++;
+                }
+            }
+        }
+        assertThat(compared).isGreaterThan(2_000);
+    }
+
+    private static byte[] allPairs(int n) {
+        java.io.ByteArrayOutputStream out = new java.io.ByteArrayOutputStream();
+        for (int i = 0; i < n; i++) {
+            for (int j = i + 2; j < (i == 0 ? n - 1 : n); j++) {
+                out.write(i);
+                out.write(j);
+            }
+        }
+        return out.toByteArray();
+    }
 }
