@@ -639,7 +639,7 @@ public final class RingPlan {
         double[] cur = new double[2 * outCount];
         double[] moves = new double[Math.max(0, gs.length - 1)];
         for (int k = 0; k < gs.length; k++) {
-            if (!regularAt(gs[k], cur)) {
+            if (at(gs[k], cur) != outCount) { // null, or sides vanished
                 return null;
             }
             if (k > 0) {
