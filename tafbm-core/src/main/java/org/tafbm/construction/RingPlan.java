@@ -71,7 +71,7 @@ public final class RingPlan {
     private final int startB;
     private final int sizeB;
 
-    private RingPlan(Sides sides, int pin, Coordinate pinA, Coordinate pinB, int startB, int sizeB, boolean boxed) {
+    private RingPlan(Sides sides, int pin, Coordinate pinA, Coordinate pinB, int startB, int sizeB) {
         int n = sides.size;
         this.sides = n;
         source = java.util.Arrays.copyOf(sides.source, n);
@@ -117,7 +117,7 @@ public final class RingPlan {
         }
         this.tiny = 1e-9 * perimeter;
         this.homogeneousSides = sides.homogeneous;
-        double[] sampled = boxed && count + 1 <= Validity.SCAN_LIMIT + 1 ? sampleBoxes() : null;
+        double[] sampled = count + 1 <= Validity.SCAN_LIMIT + 1 ? sampleBoxes() : null;
         this.boxes = sampled == null ? null : Validity.encodeBoxes(sampled, pinAx, pinAy);
         this.candidates = sampled == null ? null
                 : candidatePairs(Validity.decodeBoxes(boxes, pinAx, pinAy), count);
@@ -386,26 +386,6 @@ public final class RingPlan {
      * @param shift the translation that was added to b's vertices for matching (removed here again), or null
      */
     public static RingPlan of(SideMatching m, Coordinate anchor, Pin rule, Coordinate centre, Coordinate shift) {
-        return of(m, anchor, rule, centre, shift, true);
-    }
-
-    /**
-     * {@link #of(SideMatching, Coordinate, Pin, Coordinate, Coordinate)}, with the plan-time boxes or without them
-     * (boxed false): then {@link #at} gives the same rings, while {@link #isSimple} and {@link #simplicity} test
-     * every pair of sides (the same decision, never {@link #IN_BOXES}) and {@link #meetingSides} is null, as for a
-     * ring too large for boxes. For a plan that is only evaluated, not tested: the boxes' samples are most of a
-     * plan's making.
-     *
-     * @param m the side matching of a (detailed) to b (generalized)
-     * @param anchor a point of a that should stay put (P3), or null
-     * @param rule the start point rule without anchor
-     * @param centre a's centroid (for {@link Pin#CENTRE})
-     * @param shift the translation that was added to b's vertices for matching (removed here again), or null
-     * @param boxed whether to sample the boxes
-     * @return the plan
-     */
-    public static RingPlan of(SideMatching m, Coordinate anchor, Pin rule, Coordinate centre, Coordinate shift,
-            boolean boxed) {
         int na = m.sizeA();
         double[] len = new double[na];
         double[] alpha = new double[na];
@@ -440,7 +420,7 @@ public final class RingPlan {
         int pinA = choosePin(m, anchor, rule, centre, planIndexOfA, inB[0], inB[1]);
         int pinPlan = planIndexOfA[pinA];
         return new RingPlan(sides, pinPlan, m.vertexA(pinA), new Coordinate(inB[0][pinPlan], inB[1][pinPlan]),
-                m.startB(), nb, boxed);
+                m.startB(), nb);
     }
 
     /**
@@ -631,16 +611,21 @@ public final class RingPlan {
      * rings moves (like-numbered vertices; the same arithmetic as at(g), without its coordinates), or null where
      * at(g) is null or its ring has not the regular vertex count at some g of them. For step measures at plan time.
      *
-     * @param gs the values of g, each in (0, 1), in the order of the steps
-     * @return {@code gs.length - 1} squared distances, or null
+     * @param gs the values of g, each in (0, 1), in the order of the steps; at least one
+     * @return {@code gs.length} values: the {@code gs.length - 1} steps' squared distances, then the largest absolute
+     *     ordinate of the vertices (for the rounding of distances measured on them); or null
      */
     public double[] squaredMoves(double[] gs) {
         double[] prev = new double[2 * outCount];
         double[] cur = new double[2 * outCount];
-        double[] moves = new double[Math.max(0, gs.length - 1)];
+        double[] moves = new double[gs.length];
+        double ordinate = 0;
         for (int k = 0; k < gs.length; k++) {
             if (at(gs[k], cur) != outCount) { // null, or sides vanished
                 return null;
+            }
+            for (int v = 0; v < 2 * outCount; v++) {
+                ordinate = Math.max(ordinate, Math.abs(cur[v]));
             }
             if (k > 0) {
                 double most = 0;
@@ -655,6 +640,7 @@ public final class RingPlan {
             prev = cur;
             cur = t;
         }
+        moves[gs.length - 1] = ordinate;
         return moves;
     }
 

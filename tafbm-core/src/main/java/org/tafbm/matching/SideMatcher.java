@@ -196,7 +196,7 @@ public final class SideMatcher {
         }
     }
 
-    /** (i + 1) mod n for 0 &le; i &lt; 2n − 1, without a division. */
+    /** (i + 1) mod n for −1 &le; i &lt; 2n − 1, without a division. */
     private static int next(int i, int n) {
         return i + 1 < n ? i + 1 : i + 1 - n;
     }

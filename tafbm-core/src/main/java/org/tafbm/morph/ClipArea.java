@@ -151,7 +151,10 @@ final class ClipArea {
      * A bound on how far an overlay's area of x and y (OverlayNGRobust) may be from the true area even where its
      * floating noding fails and it snaps: JTS snaps within the largest ordinate's magnitude / 1e12
      * ({@code OverlayNGRobust.snapTolerance}), which moves the area by at most that times the rings' length; ten
-     * times that.
+     * times that, so the first and second snapping tries. Known limit: where OverlayNGRobust needs its later tries
+     * (tolerances up to 1e-8 of the magnitude, with snapSelf) or snap-rounding, its area may lie farther off; a
+     * decision made from the estimate then follows the true area, not that overlay's (not met on the NLS or OSM data:
+     * their hashes are unchanged).
      */
     static double overlayBound(Geometry x, Geometry y) {
         Envelope e = new Envelope(x.getEnvelopeInternal());

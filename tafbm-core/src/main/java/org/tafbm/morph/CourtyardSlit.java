@@ -105,7 +105,7 @@ final class CourtyardSlit {
         boolean convex = ClipArea.isConvex(h);
         double[] inside = convex || h.length <= s.length ? ClipArea.overlap(s, h, convex)
                 : ClipArea.overlap(h, s, false);
-        double bound = Math.max(inside[1], ClipArea.overlayBound(hp, otherShell)) + 1e-12 * hp.getArea();
+        double bound = inside[1] + ClipArea.overlayBound(hp, otherShell) + 1e-12 * hp.getArea();
         double outside = hp.getArea() - inside[0];
         if (outside - bound >= least) {
             return true;

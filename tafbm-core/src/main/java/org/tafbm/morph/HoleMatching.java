@@ -129,7 +129,7 @@ final class HoleMatching {
         Coordinate[] ry = y.getExteriorRing().getCoordinates();
         boolean byX = convexX || !convexY && rx.length <= ry.length;
         double[] a = byX ? ClipArea.overlap(ry, rx, convexX) : ClipArea.overlap(rx, ry, convexY);
-        a[1] = Math.max(a[1], ClipArea.overlayBound(x, y));
+        a[1] += ClipArea.overlayBound(x, y); // the clipping's error and the overlay's add up
         return a;
     }
 

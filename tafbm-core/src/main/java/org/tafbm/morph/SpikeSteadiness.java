@@ -64,11 +64,13 @@ final class SpikeSteadiness {
             // no ring somewhere (an infinite step) or an irregular one (no vertex bound): steadier's own measure
             return largestStep(plain) > enough(a, b, holes);
         }
+        int steps = moves.length - 1;
         double moved = 0;
-        for (double m : moves) {
-            moved = Math.max(moved, m);
+        for (int k = 0; k < steps; k++) {
+            moved = Math.max(moved, moves[k]);
         }
-        double largest = Math.sqrt(moved) * BOUND_SLACK;
+        double ordinate = moves[steps];
+        double largest = moveBound(moved, ordinate);
         // enough's samples, vertices first, until a part of them reaches it: no step exceeds enough then
         Coordinate[] ca = SlotSpike.closed(a);
         Coordinate[] cb = SlotSpike.closed(b);
@@ -86,22 +88,33 @@ final class SpikeSteadiness {
         }
         fromB = outside(b, ca, holes, largest, false, fromB);
         double enough = NEEDED * 0.01 * Math.max(fromA, fromB);
-        // none stopped early: enough is what enough() measures. Only the steps whose move, then whose vertex bound
-        // (as largestStep bounds them), exceed it are measured, their rings made for them alone
-        for (int k = 0; k < moves.length; k++) {
-            if (Math.sqrt(moves[k]) * BOUND_SLACK > enough) {
+        // enough is what enough() measures (where the last samples stopped early, enough >= largest: no step left).
+        // Only the steps whose move, then whose vertex bound (as largestStep bounds them), exceed it are measured,
+        // their rings made for them alone; a NaN move is measured too
+        for (int k = 0; k < steps; k++) {
+            if (!(moveBound(moves[k], ordinate) <= enough)) {
                 Coordinate[] p = plain.at(STEPS[k]);
                 Coordinate[] q = plain.at(STEPS[k + 1]);
                 if (p == null || q == null) {
                     return true;
                 }
-                if (vertexBound(p, q) * BOUND_SLACK > enough
+                if (!(vertexBound(p, q) * BOUND_SLACK <= enough)
                         && Math.max(orientedDistance(p, q), orientedDistance(q, p)) > enough) {
                     return true;
                 }
             }
         }
         return false;
+    }
+
+    /**
+     * At least the vertex bound of a step whose like-numbered vertices move at most √squaredMove: the move (each
+     * vertex lies on the sides at its like-numbered vertex) with the relative slack, plus 16 ulps of the rings'
+     * largest ordinate, as the bound's foot points round by a few ulps of the coordinates, absolute (a review found
+     * 1.4e-13 above the move with the relative slack alone, at 5e5 m: SpikeSteadinessTest).
+     */
+    static double moveBound(double squaredMove, double ordinate) {
+        return Math.sqrt(squaredMove) * BOUND_SLACK + 16 * Math.ulp(ordinate);
     }
 
     /**
@@ -184,7 +197,7 @@ final class SpikeSteadiness {
     }
 
     /** Slack on the vertex bound, far above the rounding of a point-to-segment distance. */
-    private static final double BOUND_SLACK = 1 + 1e-9;
+    static final double BOUND_SLACK = 1 + 1e-9;
 
     /**
      * The largest Hausdorff distance between neighbouring rings (JTS's discrete Hausdorff distance of the lines).
@@ -282,7 +295,7 @@ final class SpikeSteadiness {
      * to the two sides of the other ring at its like-numbered vertex (the least over some sides is at least the
      * least over all); infinity for rings of different vertex counts.
      */
-    private static double vertexBound(Coordinate[] p, Coordinate[] q) {
+    static double vertexBound(Coordinate[] p, Coordinate[] q) {
         if (p.length != q.length) {
             return Double.POSITIVE_INFINITY;
         }

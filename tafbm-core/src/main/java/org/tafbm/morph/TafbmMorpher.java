@@ -187,8 +187,8 @@ public final class TafbmMorpher implements MorphStrategy {
 
     /**
      * {@link ValidityRepair#matchShell} over the gates' rings. Its first candidate (r, δ, the first frame, no forced
-     * split points) is the plain plan spikedShell made, when it made one for the same rings: that plan is not made
-     * again.
+     * split points) is the plain plan the slot search asked for (its steadiness), when it made one for the same
+     * rings: that plan is not made again.
      *
      * @param plain the plain plan of shellA and shellB with r and δ in frames[0], or null
      */

@@ -80,41 +80,6 @@ class RingPlanTest {
     }
 
     /**
-     * A plan made without boxes gives the boxed plan's rings to the bit and the same simplicity decisions (never
-     * IN_BOXES, no meeting sides), on every shell of the real set over the sweep.
-     */
-    @Test
-    void anUnboxedPlanEvaluatesAndDecidesAsTheBoxedOne() {
-        int inBoxes = 0;
-        for (NlsPairs.Pair p : NlsPairs.all()) {
-            Coordinate[] a = Rings.cleanCcw(p.detailed().getExteriorRing());
-            Coordinate[] b = Rings.cleanCcw(p.generalized().getExteriorRing());
-            Coordinate centre = p.detailed().getCentroid().getCoordinate();
-            org.tafbm.matching.SideMatching m = SideMatcher.match(a, b, 0.5 * Math.sqrt(p.generalized().getArea()),
-                    20);
-            RingPlan boxed = RingPlan.of(m, null, RingPlan.Pin.CENTRE, centre, null);
-            RingPlan unboxed = RingPlan.of(m, null, RingPlan.Pin.CENTRE, centre, null, false);
-            assertThat(RingPlan.meetingSides(unboxed, false, boxed, false)).isNull();
-            for (int k = 1; k < 100; k++) {
-                double g = k / 100.0;
-                Coordinate[] r = boxed.at(g);
-                Coordinate[] u = unboxed.at(g);
-                if (r == null) {
-                    assertThat(u).as(p.id() + " at g=" + g).isNull();
-                    continue;
-                }
-                assertThat(u).as(p.id() + " at g=" + g).containsExactly(r);
-                int verdict = boxed.simplicity(r, NlsPairs.FACTORY);
-                inBoxes += verdict == RingPlan.IN_BOXES ? 1 : 0;
-                assertThat(unboxed.simplicity(u, NlsPairs.FACTORY)).as(p.id() + " at g=" + g)
-                        .isEqualTo(verdict == RingPlan.NOT_SIMPLE ? RingPlan.NOT_SIMPLE : RingPlan.SIMPLE);
-                assertThat(unboxed.isSimpleAt(g, NlsPairs.FACTORY)).isEqualTo(verdict != RingPlan.NOT_SIMPLE);
-            }
-        }
-        assertThat(inBoxes).isGreaterThan(50_000);
-    }
-
-    /**
      * at(g, xy) writes at(g)'s ring less its closing coordinate, to the bit, and −1 exactly where at(g) is null, on
      * every shell of the real set over the sweep, where rings with vanished sides (fewer vertices) occur too.
      */
