@@ -175,32 +175,31 @@ final class GrowClipFeature implements FeaturePlan {
      * in the bracket of the samples around f, else the robust one (see the class doc).
      */
     private Geometry grownAt(double f, double r) {
-        if (grownFixed != null && grownFixed.isAt(r)) {
-            return grownFixed.shape();
-        }
-        Geometry buffer = BufferOp.bufferOp(union, r, MITRE);
-        Geometry fast = fast(block, buffer, OverlayNG.INTERSECTION);
         int i = below(f);
-        if (fast != null && within(fast.getArea(), common + gained[i], common + gained[Math.min(i + 1, SAMPLES)])) {
-            return fast;
-        }
-        ROBUST_RETRIES.incrementAndGet();
-        return OverlayNGRobust.overlay(block, buffer, OverlayNG.INTERSECTION);
+        return checkedAt(grownFixed, r, union, block, common + gained[i], common + gained[Math.min(i + 1, SAMPLES)]);
     }
 
     /** {@link #kept} at s = (1 − f) · h(U, B) for an evaluation, checked as {@link #grownAt}. */
     private Geometry keptAt(double f, double s) {
-        if (keptFixed != null && keptFixed.isAt(s)) {
-            return keptFixed.shape();
-        }
-        Geometry buffer = BufferOp.bufferOp(block, s, MITRE);
-        Geometry fast = fast(union, buffer, OverlayNG.INTERSECTION);
         int i = below(f);
-        if (fast != null && within(fast.getArea(), unionArea - lost[Math.min(i + 1, SAMPLES)], unionArea - lost[i])) {
+        return checkedAt(keptFixed, s, block, union, unionArea - lost[Math.min(i + 1, SAMPLES)], unionArea - lost[i]);
+    }
+
+    /**
+     * clipped ∩ mitreBuffer(buffered, d): the fixed shape where it holds at d, else the fast intersection where its
+     * area lies in [low, high] (with the slack), else the robust one (counted).
+     */
+    private Geometry checkedAt(Fixed fixed, double d, Geometry buffered, Geometry clipped, double low, double high) {
+        if (fixed != null && fixed.isAt(d)) {
+            return fixed.shape();
+        }
+        Geometry buffer = BufferOp.bufferOp(buffered, d, MITRE);
+        Geometry fast = fast(clipped, buffer, OverlayNG.INTERSECTION);
+        if (fast != null && within(fast.getArea(), low, high)) {
             return fast;
         }
         ROBUST_RETRIES.incrementAndGet();
-        return OverlayNGRobust.overlay(union, buffer, OverlayNG.INTERSECTION);
+        return OverlayNGRobust.overlay(clipped, buffer, OverlayNG.INTERSECTION);
     }
 
     /** The sample at or below fraction f of the parameter's range. */

@@ -316,13 +316,12 @@ final class SpikeSteadiness {
                     segmentSquared(p[i], q[after], q[after + 1]));
             largest = Math.max(largest, sq[i]);
         }
-        if (!(largest > 1e-250 && largest < 1e250)) {
-            return allLocalDistance(p, q);
-        }
-        double cut = largest * (1 - SlotSpike.SQUARED_SLACK);
+        // out of the squares' range (or NaN), every vertex's hypot
+        double cut = largest > 1e-250 && largest < 1e250 ? largest * (1 - SlotSpike.SQUARED_SLACK)
+                : Double.NEGATIVE_INFINITY;
         double most = 0;
         for (int i = 0; i < p.length; i++) {
-            if (sq[i] >= cut) {
+            if (!(sq[i] < cut)) {
                 int before = i == 0 ? last : i - 1;
                 int after = i > last ? 0 : i;
                 most = Math.max(most, Math.min(segmentDistance(p[i], q[before], q[before + 1]),
@@ -344,20 +343,6 @@ final class SpikeSteadiness {
         }
         return Math.min((s.x - c.x) * (s.x - c.x) + (s.y - c.y) * (s.y - c.y),
                 (e.x - c.x) * (e.x - c.x) + (e.y - c.y) * (e.y - c.y));
-    }
-
-    /** {@link #localDistance} from every vertex's hypots (out of the squares' range). */
-    private static double allLocalDistance(Coordinate[] p, Coordinate[] q) {
-        int last = q.length - 2;
-        double most = 0;
-        for (int i = 0; i < p.length; i++) {
-            int before = i == 0 ? last : i - 1;
-            int after = i > last ? 0 : i;
-            double d = Math.min(segmentDistance(p[i], q[before], q[before + 1]),
-                    segmentDistance(p[i], q[after], q[after + 1]));
-            most = Math.max(most, d);
-        }
-        return most;
     }
 
     private static double segmentDistance(Coordinate c, Coordinate s, Coordinate e) {
