@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.util.Locale;
 import java.util.concurrent.TimeUnit;
+import org.geotools.api.feature.simple.SimpleFeature;
 import org.geotools.api.feature.simple.SimpleFeatureType;
 import org.geotools.api.referencing.FactoryException;
 import org.geotools.data.memory.MemoryDataStore;
@@ -12,6 +13,7 @@ import org.geotools.data.simple.SimpleFeatureIterator;
 import org.geotools.feature.simple.SimpleFeatureBuilder;
 import org.geotools.feature.simple.SimpleFeatureTypeBuilder;
 import org.geotools.referencing.CRS;
+import org.locationtech.jts.geom.Envelope;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.Polygon;
 import org.openjdk.jmh.annotations.AuxCounters;
@@ -27,6 +29,7 @@ import org.openjdk.jmh.annotations.Scope;
 import org.openjdk.jmh.annotations.Setup;
 import org.openjdk.jmh.annotations.State;
 import org.openjdk.jmh.annotations.Warmup;
+import org.tafbm.bench.internal.MapCanvas;
 import org.tafbm.bench.internal.NlsMap;
 import org.tafbm.bench.internal.NlsMapView;
 import org.tafbm.bench.internal.NlsPairs;
@@ -51,6 +54,28 @@ import org.tafbm.map.MapMatcher;
  *       pass was evicted long before it comes round again. Each feature costs a plan, a cache insertion and an
  *       evaluation: the first view of an area.</li>
  * </ul>
+ *
+ * <p>Context, not issue 13's contract (whose verdict is {@link #morphWarm} against {@link #plainIteration}): a map
+ * request draws every vertex, which {@link #plainIteration} never reads. Two benchmarks draw the same layer, at
+ * the same cycling scales, as a WMS GetMap draws a polygon symbolizer ({@link MapCanvas}: a new transparent
+ * {@code TYPE_4BYTE_ABGR} image per request covering the layer's extent at the request's scale with OGC's
+ * 0.28 mm pixel, each geometry converted by JTS's {@code ShapeWriter}, filled and outlined with antialiasing on):
+ *
+ * <ul>
+ *   <li>{@link #plainDraw}: the pass over the input layer drawing each default geometry: the unmorphed layer's
+ *       draw.</li>
+ *   <li>{@link #morphWarmDraw}: {@link #morphWarm}'s request (plans cached) drawing each output geometry: what the
+ *       morphed layer's draw costs; the difference to {@link #plainDraw} is what the morph adds to a request that
+ *       draws.</li>
+ * </ul>
+ *
+ * The image is made per request because a request makes one (GeoServer allocates and clears a new image per
+ * GetMap); it is the same for both, a fixed cost per request that dilutes the ratio but not the difference. The
+ * layer's extent (detailed and generalized footprints) is 8,833 × 2,603 m, so the image is 2,631 × 777 px at
+ * 1:12,000 and 660 × 196 px at 1:48,000, the ends of the sweep (1 px margin each side): no larger than a
+ * full-screen map, so the image covers the whole layer and no feature is clipped. The draw is a lower bound of a
+ * real renderer's work: no labels, no reprojection, no style evaluation, no PNG encoding, not GeoTools'
+ * {@code StreamingRenderer} (GeoTools' renderer is not in the geotools-wrapper bundle the project builds against).
  *
  * <p>The layer is a GeoTools {@link MemoryDataStore} feature collection in EPSG:3067 with the detailed footprint
  * {@code geom} as default geometry, the generalized one {@code geom_50k} and an id attribute, the way a database
@@ -150,12 +175,19 @@ public class TransformationBenchmark {
         }
     }
 
-    /** One layer, its plans in the cache: input of {@link #plainIteration} and {@link #morphWarm}. */
+    /**
+     * One layer, its plans in the cache: input of {@link #plainIteration}, {@link #morphWarm} and the drawing pair
+     * {@link #plainDraw}, {@link #morphWarmDraw}.
+     */
     @State(Scope.Thread)
     public static class Layer extends Layers {
+        /** The layer's map extent: every detailed and generalized footprint (what a request's BBOX covers). */
+        Envelope extent;
+
         @Setup(Level.Trial)
         public void setUp() {
             build(1);
+            extent = extent(layers[0]);
             // fill the cache: one request plans every feature
             long points = drain(morph(layers[0], SCALES[0]));
             if (points == 0) {
@@ -264,6 +296,27 @@ public class TransformationBenchmark {
         return drain(s.morph(s.nextLayer(), s.nextScale()));
     }
 
+    /**
+     * Context: one request drawing the input layer at the next scale, a new image per request, every default
+     * geometry filled and outlined. Score: ns per feature.
+     */
+    @Benchmark
+    @OperationsPerInvocation(FEATURES)
+    public long plainDraw(Layer s) {
+        return draw(s.nextLayer(), s.extent, s.nextScale());
+    }
+
+    /**
+     * Context: tafbm:Morph at the next scale, all plans cached, then its output drawn as {@link #plainDraw} draws
+     * the input. Score: ns per feature.
+     */
+    @Benchmark
+    @OperationsPerInvocation(FEATURES)
+    public long morphWarmDraw(Layer s) {
+        String scale = s.nextScale();
+        return draw(s.morph(s.nextLayer(), scale), s.extent, scale);
+    }
+
     /** tafbm:Morph at the next scale over a layer none of whose plans is cached. Score: ns per feature. */
     @Benchmark
     @OperationsPerInvocation(FEATURES)
@@ -281,6 +334,35 @@ public class TransformationBenchmark {
             }
         }
         return points;
+    }
+
+    /**
+     * Draws every feature's default geometry into a new request canvas over {@code extent} at 1:{@code scale};
+     * the canvas's checksum (vertices drawn, a pixel's value) is the result.
+     */
+    static long draw(SimpleFeatureCollection c, Envelope extent, String scale) {
+        MapCanvas canvas = MapCanvas.open(extent, Double.parseDouble(scale));
+        try (SimpleFeatureIterator it = c.features()) {
+            while (it.hasNext()) {
+                canvas.draw((Geometry) it.next().getDefaultGeometry());
+            }
+        } finally {
+            canvas.dispose();
+        }
+        return canvas.checksum();
+    }
+
+    /** The envelope of every feature's detailed and generalized footprint. */
+    static Envelope extent(SimpleFeatureCollection c) {
+        Envelope e = new Envelope();
+        try (SimpleFeatureIterator it = c.features()) {
+            while (it.hasNext()) {
+                SimpleFeature f = it.next();
+                e.expandToInclude(((Geometry) f.getAttribute(A)).getEnvelopeInternal());
+                e.expandToInclude(((Geometry) f.getAttribute(B)).getEnvelopeInternal());
+            }
+        }
+        return e;
     }
 
     private static SimpleFeatureType type() {
