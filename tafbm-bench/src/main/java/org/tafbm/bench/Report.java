@@ -325,8 +325,8 @@ public final class Report {
                 + "`stack-profile.txt` (the `-prof stack` run). Benchmarks: `MorphBenchmark` (plan, at, copyFloor, "
                 + "linearAt, simplify), `MapMorphBenchmark` (the whole map: plan, match, at), `ScalingBenchmark` "
                 + "(plan, at, planHoles, atHoles), `TransformationBenchmark` (morphWarm, morphCold, plainIteration; "
-                + "the whole map: mapMorphWarm, mapPlainIteration), and the diagnostic `BreakdownBenchmark` (at by "
-                + "subset, the validity checks alone).");
+                + "drawn, as context: plainDraw, morphWarmDraw; the whole map: mapMorphWarm, mapPlainIteration), "
+                + "and the diagnostic `BreakdownBenchmark` (at by subset, the validity checks alone).");
         line();
     }
 
@@ -763,7 +763,7 @@ public final class Report {
         line();
         line("| benchmark | ns per feature | median | features/s | B allocated per feature |");
         line("|---|---:|---:|---:|---:|");
-        for (String b : List.of("plainIteration", "morphWarm", "morphCold")) {
+        for (String b : List.of("plainIteration", "morphWarm", "morphCold", "plainDraw", "morphWarmDraw")) {
             find(TRANSFORM + b).ifPresent(r -> line("| `" + b + "` | " + fmt(r.score()) + " ± " + fmt(r.error())
                     + " | " + fmt(r.median()) + " | " + big(1e9 / r.score()) + " | " + alloc(r) + " |"));
         }
@@ -792,6 +792,37 @@ public final class Report {
                     Math.hypot(plan.get().error(), at.get().error()));
             line("| morphCold / (MorphBenchmark.plan + at, 1,000 pairs) | " + fmtV(Value.of(cold.get()).over(bare))
                     + " |");
+        }
+        line();
+        drawContext();
+    }
+
+    /**
+     * The drawing pair's rows: context for GeoServer administrators, not issue 13's verdict (that is morphWarm
+     * against plainIteration, in the targets table).
+     */
+    private void drawContext() {
+        line("Context, not issue 13's verdict (the verdict is \"morphWarm ≤ 3 × plainIteration\" in Targets): "
+                + "`plainDraw` and `morphWarmDraw` draw every feature as a WMS GetMap draws a polygon symbolizer "
+                + "(a new transparent image per request over the layer at the request's scale, OGC's 0.28 mm pixel, "
+                + "fill and 1 px outline, antialiased), the input layer and tafbm:Morph's output (plans cached). "
+                + "A lower bound of a renderer's work: no labels, no reprojection, no StreamingRenderer.");
+        line();
+        line("| context (not the verdict) | value |");
+        line("|---|---:|");
+        Optional<Result> plain = find(TRANSFORM + "plainDraw");
+        Optional<Result> warm = find(TRANSFORM + "morphWarmDraw");
+        if (warm.isPresent() && plain.isPresent()) {
+            Value w = Value.ns(warm.get());
+            Value p = Value.ns(plain.get());
+            line("| morphWarmDraw / plainDraw | " + fmtV(w.over(p)) + " |");
+            Value extra = new Value(w.v() - p.v(), Math.hypot(w.err(), p.err()));
+            line("| (morphWarmDraw − plainDraw) per feature: what the morph adds to a request that draws | "
+                    + fmtV(extra) + " ns |");
+        } else {
+            String why = "not measured: no plainDraw and morphWarmDraw results in this run";
+            line("| morphWarmDraw / plainDraw | " + why + " |");
+            line("| (morphWarmDraw − plainDraw) per feature | " + why + " |");
         }
         line();
     }
