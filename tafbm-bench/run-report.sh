@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Full mode, about 33 minutes on 2 cores (measured 33 min on 2026-12-21, with the per-kind benchmarks). Runs, each with -prof gc (bytes allocated per operation):
+# Full mode, about 35 minutes on 2 cores (measured 33 min on 2026-12-21 with the per-kind benchmarks, before the drawing pair). Runs, each with -prof gc (bytes allocated per operation):
 #   1. MorphBenchmark, MapMorphBenchmark and TransformationBenchmark in one JMH run, -f 1 -wi 8 -i 5 -w 2s -r 2s
 #      (plan: 1,000 / 10,000 / 100,000 pairs; at, copyFloor, linearAt, simplify: 1,000 / 10,000 pairs; the
 #      whole bundled map: plan, match, at; one 1,000-feature pair layer and the whole map's view);

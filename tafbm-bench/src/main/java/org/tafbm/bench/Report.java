@@ -764,8 +764,11 @@ public final class Report {
         line("| benchmark | ns per feature | median | features/s | B allocated per feature |");
         line("|---|---:|---:|---:|---:|");
         for (String b : List.of("plainIteration", "morphWarm", "morphCold", "plainDraw", "morphWarmDraw")) {
-            find(TRANSFORM + b).ifPresent(r -> line("| `" + b + "` | " + fmt(r.score()) + " ± " + fmt(r.error())
-                    + " | " + fmt(r.median()) + " | " + big(1e9 / r.score()) + " | " + alloc(r) + " |"));
+            find(TRANSFORM + b).ifPresent(r -> {
+                Value v = Value.ns(r); // in ns whatever unit the run reported
+                line("| `" + b + "` | " + fmtV(v) + " | " + fmt(r.median() * nsPer(r.unit())) + " | "
+                        + big(1e9 / v.v()) + " | " + alloc(r) + " |");
+            });
         }
         line();
         Optional<Result> plain = find(TRANSFORM + "plainIteration");
@@ -801,12 +804,18 @@ public final class Report {
      * The drawing pair's rows: context for GeoServer administrators, not issue 13's verdict (that is morphWarm
      * against plainIteration, in the targets table).
      */
+    private static final String DRAW_DIFFERENCE = "(morphWarmDraw − plainDraw) per feature: what the morph adds to "
+            + "a request that draws (the morph, and drawing its output instead of the detailed footprint)";
+
     private void drawContext() {
         line("Context, not issue 13's verdict (the verdict is \"morphWarm ≤ 3 × plainIteration\" in Targets): "
                 + "`plainDraw` and `morphWarmDraw` draw every feature as a WMS GetMap draws a polygon symbolizer "
                 + "(a new transparent image per request over the layer at the request's scale, OGC's 0.28 mm pixel, "
-                + "fill and 1 px outline, antialiased), the input layer and tafbm:Morph's output (plans cached). "
-                + "A lower bound of a renderer's work: no labels, no reprojection, no StreamingRenderer.");
+                + "vertices thinned by 0.8 px as StreamingRenderer thins them, fill and 1 px outline, antialiased), "
+                + "the input layer and tafbm:Morph's output (plans cached), one request at each scale of the sweep "
+                + "per invocation. An approximation of a renderer's work, not GeoServer's: no labels, no "
+                + "reprojection, no style evaluation, no encoding. Their bytes allocated per feature are mostly the "
+                + "request's image.");
         line();
         line("| context (not the verdict) | value |");
         line("|---|---:|");
@@ -817,12 +826,13 @@ public final class Report {
             Value p = Value.ns(plain.get());
             line("| morphWarmDraw / plainDraw | " + fmtV(w.over(p)) + " |");
             Value extra = new Value(w.v() - p.v(), Math.hypot(w.err(), p.err()));
-            line("| (morphWarmDraw − plainDraw) per feature: what the morph adds to a request that draws | "
-                    + fmtV(extra) + " ns |");
+            line("| " + DRAW_DIFFERENCE + " | " + fmtV(extra) + " ns |");
         } else {
-            String why = "not measured: no plainDraw and morphWarmDraw results in this run";
+            String missing = plain.isEmpty() && warm.isEmpty() ? "plainDraw and morphWarmDraw"
+                    : plain.isEmpty() ? "plainDraw" : "morphWarmDraw";
+            String why = "not measured: no " + missing + " result in this run";
             line("| morphWarmDraw / plainDraw | " + why + " |");
-            line("| (morphWarmDraw − plainDraw) per feature | " + why + " |");
+            line("| " + DRAW_DIFFERENCE + " | " + why + " |");
         }
         line();
     }

@@ -4,7 +4,6 @@ import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.util.Locale;
 import java.util.concurrent.TimeUnit;
-import org.geotools.api.feature.simple.SimpleFeature;
 import org.geotools.api.feature.simple.SimpleFeatureType;
 import org.geotools.api.referencing.FactoryException;
 import org.geotools.data.memory.MemoryDataStore;
@@ -56,26 +55,31 @@ import org.tafbm.map.MapMatcher;
  * </ul>
  *
  * <p>Context, not issue 13's contract (whose verdict is {@link #morphWarm} against {@link #plainIteration}): a map
- * request draws every vertex, which {@link #plainIteration} never reads. Two benchmarks draw the same layer, at
- * the same cycling scales, as a WMS GetMap draws a polygon symbolizer ({@link MapCanvas}: a new transparent
- * {@code TYPE_4BYTE_ABGR} image per request covering the layer's extent at the request's scale with OGC's
- * 0.28 mm pixel, each geometry converted by JTS's {@code ShapeWriter}, filled and outlined with antialiasing on):
+ * request draws every feature, whose vertices {@link #plainIteration} never reads. Two benchmarks draw the same
+ * layer as a WMS GetMap draws a polygon symbolizer ({@link MapCanvas}: a new transparent {@code TYPE_4BYTE_ABGR}
+ * image per request covering the layer's extent at the request's scale with OGC's 0.28 mm pixel, each geometry
+ * thinned by 0.8 px as StreamingRenderer thins it, converted by JTS's {@code ShapeWriter}, filled and outlined
+ * with antialiasing on). One invocation is a whole sweep, one request at each of its {@value #SWEEP_REQUESTS}
+ * scales, so that both do the same mix of scales in every invocation (a request's cost grows with its image and
+ * its footprints' pixel area, 16-fold over the sweep):
  *
  * <ul>
- *   <li>{@link #plainDraw}: the pass over the input layer drawing each default geometry: the unmorphed layer's
- *       draw.</li>
- *   <li>{@link #morphWarmDraw}: {@link #morphWarm}'s request (plans cached) drawing each output geometry: what the
- *       morphed layer's draw costs; the difference to {@link #plainDraw} is what the morph adds to a request that
- *       draws.</li>
+ *   <li>{@link #plainDraw}: the input layer drawn at each scale (its default geometry, the detailed footprint):
+ *       the unmorphed layer's draw.</li>
+ *   <li>{@link #morphWarmDraw}: {@link #morphWarm}'s request (plans cached) at each scale, each output geometry
+ *       drawn: the morphed layer's draw. The difference to {@link #plainDraw} is what the morph adds to a request
+ *       that draws: the morph, plus drawing its output instead of the detailed footprint (about as many vertices,
+ *       a pixel area between a's and b's).</li>
  * </ul>
  *
  * The image is made per request because a request makes one (GeoServer allocates and clears a new image per
- * GetMap); it is the same for both, a fixed cost per request that dilutes the ratio but not the difference. The
- * layer's extent (detailed and generalized footprints) is 8,833 × 2,603 m, so the image is 2,631 × 777 px at
- * 1:12,000 and 660 × 196 px at 1:48,000, the ends of the sweep (1 px margin each side): no larger than a
- * full-screen map, so the image covers the whole layer and no feature is clipped. The draw is a lower bound of a
- * real renderer's work: no labels, no reprojection, no style evaluation, no PNG encoding, not GeoTools'
- * {@code StreamingRenderer} (GeoTools' renderer is not in the geotools-wrapper bundle the project builds against).
+ * GetMap); it is the same for both, a fixed cost per request that dilutes the ratio but not the difference, and
+ * most of the bytes the two allocate per feature. The layer's extent (detailed and generalized footprints) is
+ * 8,833 × 2,603 m, so the image is 2,631 × 777 px (2.0 Mpx, about a 1920 × 1080 screen's pixels) at 1:12,000
+ * and 660 × 196 px at 1:48,000, the ends of the sweep (1 px margin each side): it covers the whole layer and no
+ * feature is clipped (TransformationDrawTest, at every scale of the sweep). An approximation of a real
+ * renderer's work, not GeoServer's own: no labels, no reprojection, no style evaluation, no PNG encoding, not
+ * GeoTools' {@code StreamingRenderer} (not in the geotools-wrapper bundle the project builds against).
  *
  * <p>The layer is a GeoTools {@link MemoryDataStore} feature collection in EPSG:3067 with the detailed footprint
  * {@code geom} as default geometry, the generalized one {@code geom_50k} and an id attribute, the way a database
@@ -117,8 +121,14 @@ public class TransformationBenchmark {
 
     /** The scale denominators of the g sweep, as the SLD's env function would pass them (text). */
     static final String[] SCALES = scales();
+    /** Requests in one invocation of the drawing pair: one per scale of the sweep. */
+    static final int SWEEP_REQUESTS = 19;
 
     private static String[] scales() {
+        if (MorphBenchmark.SWEEP.length != SWEEP_REQUESTS) { // an annotation needs the count as a constant
+            throw new IllegalStateException("the sweep has " + MorphBenchmark.SWEEP.length + " scales, not "
+                    + SWEEP_REQUESTS);
+        }
         String[] s = new String[MorphBenchmark.SWEEP.length];
         for (int i = 0; i < s.length; i++) {
             // linear mapping (eq. 14): g = (T_b - T) / (T_b - T_a)
@@ -132,11 +142,14 @@ public class TransformationBenchmark {
     abstract static class Layers {
         final MorphProcess process = new MorphProcess(); // GeoServer keeps one instance for all requests
         SimpleFeatureCollection[] layers;
+        /** The map extent of the first layer: every detailed and generalized footprint (a request's BBOX). */
+        Envelope extent;
         private int layer;
         private int scale;
 
         final void build(int sets) {
             NlsPairs.Pair[] pairs = NlsPairs.tiled(sets * FEATURES);
+            extent = NlsPairs.envelope(java.util.Arrays.asList(pairs).subList(0, FEATURES));
             SimpleFeatureType type = type();
             layers = new SimpleFeatureCollection[sets];
             for (int s = 0; s < sets; s++) {
@@ -181,13 +194,9 @@ public class TransformationBenchmark {
      */
     @State(Scope.Thread)
     public static class Layer extends Layers {
-        /** The layer's map extent: every detailed and generalized footprint (what a request's BBOX covers). */
-        Envelope extent;
-
         @Setup(Level.Trial)
         public void setUp() {
             build(1);
-            extent = extent(layers[0]);
             // fill the cache: one request plans every feature
             long points = drain(morph(layers[0], SCALES[0]));
             if (points == 0) {
@@ -297,24 +306,31 @@ public class TransformationBenchmark {
     }
 
     /**
-     * Context: one request drawing the input layer at the next scale, a new image per request, every default
-     * geometry filled and outlined. Score: ns per feature.
+     * Context: the input layer drawn at every scale of the sweep, one request (a new image) per scale, every
+     * default geometry filled and outlined. Score: ns per feature drawn.
      */
     @Benchmark
-    @OperationsPerInvocation(FEATURES)
+    @OperationsPerInvocation(SWEEP_REQUESTS * FEATURES)
     public long plainDraw(Layer s) {
-        return draw(s.nextLayer(), s.extent, s.nextScale());
+        long sum = 0;
+        for (String scale : SCALES) {
+            sum += draw(s.layers[0], s.extent, scale);
+        }
+        return sum;
     }
 
     /**
-     * Context: tafbm:Morph at the next scale, all plans cached, then its output drawn as {@link #plainDraw} draws
-     * the input. Score: ns per feature.
+     * Context: tafbm:Morph at every scale of the sweep, all plans cached, each request's output drawn as
+     * {@link #plainDraw} draws the input. Score: ns per feature drawn.
      */
     @Benchmark
-    @OperationsPerInvocation(FEATURES)
+    @OperationsPerInvocation(SWEEP_REQUESTS * FEATURES)
     public long morphWarmDraw(Layer s) {
-        String scale = s.nextScale();
-        return draw(s.morph(s.nextLayer(), scale), s.extent, scale);
+        long sum = 0;
+        for (String scale : SCALES) {
+            sum += draw(s.morph(s.layers[0], scale), s.extent, scale);
+        }
+        return sum;
     }
 
     /** tafbm:Morph at the next scale over a layer none of whose plans is cached. Score: ns per feature. */
@@ -350,19 +366,6 @@ public class TransformationBenchmark {
             canvas.dispose();
         }
         return canvas.checksum();
-    }
-
-    /** The envelope of every feature's detailed and generalized footprint. */
-    static Envelope extent(SimpleFeatureCollection c) {
-        Envelope e = new Envelope();
-        try (SimpleFeatureIterator it = c.features()) {
-            while (it.hasNext()) {
-                SimpleFeature f = it.next();
-                e.expandToInclude(((Geometry) f.getAttribute(A)).getEnvelopeInternal());
-                e.expandToInclude(((Geometry) f.getAttribute(B)).getEnvelopeInternal());
-            }
-        }
-        return e;
     }
 
     private static SimpleFeatureType type() {

@@ -222,12 +222,14 @@ class ReportTest {
         // the verdict: 5.00 × with relative errors 10% and 10%, still morphWarm against plainIteration
         assertThat(text).contains("| morphWarm ≤ 3 × plainIteration | 5.00 ± 0.707 × | **missed** (beyond error) |")
                 .contains("| `plainDraw` | 4,000 ± 400 |")
+                // the table in ns too, whatever unit the run gave
+                .contains("| `morphWarmDraw` | 8,000 ± 400 |")
                 .contains("| context (not the verdict) | value |")
                 // 8,000 / 4,000 with 5% and 10%: 2 × √(0.05² + 0.1²)
                 .contains("| morphWarmDraw / plainDraw | 2.00 ± 0.224 |")
                 // 8,000 − 4,000 ± √(400² + 400²)
                 .contains("| (morphWarmDraw − plainDraw) per feature: what the morph adds to a request that draws "
-                        + "| 4,000 ± 566 ns |")
+                        + "(the morph, and drawing its output instead of the detailed footprint) | 4,000 ± 566 ns |")
                 .doesNotContain("morphWarmDraw ≤");
     }
 
@@ -241,11 +243,25 @@ class ReportTest {
         Report.main(new String[] {"--out", md.toString(), f.toString()});
         assertThat(Files.readString(md))
                 .contains("| morphWarm ≤ 3 × plainIteration | 2.00 ± 0.283 × | **met** (beyond error) |")
-                .contains("| morphWarmDraw / plainDraw | not measured: no plainDraw and morphWarmDraw results in "
+                .contains("| morphWarmDraw / plainDraw | not measured: no plainDraw and morphWarmDraw result in "
                         + "this run |")
-                .contains("| (morphWarmDraw − plainDraw) per feature | not measured: no plainDraw and "
-                        + "morphWarmDraw results in this run |")
+                .contains("| (morphWarmDraw − plainDraw) per feature: what the morph adds to a request that draws "
+                        + "(the morph, and drawing its output instead of the detailed footprint) | not measured: no "
+                        + "plainDraw and morphWarmDraw result in this run |")
                 .doesNotContain("| `plainDraw` |");
+    }
+
+    @Test
+    void aRunWithOneOfTheDrawingPairNamesTheMissingOne(@TempDir Path dir) throws Exception {
+        Path f = dir.resolve("r.json");
+        Files.writeString(f, "[" + String.join(",",
+                entry("TransformationBenchmark.plainIteration", "", 1000, 100, "ns/op"),
+                entry("TransformationBenchmark.plainDraw", "", 4000, 400, "ns/op")) + "]");
+        Path md = dir.resolve("BENCHMARKS.md");
+        Report.main(new String[] {"--out", md.toString(), f.toString()});
+        assertThat(Files.readString(md))
+                .contains("| morphWarmDraw / plainDraw | not measured: no morphWarmDraw result in this run |")
+                .contains("| `plainDraw` | 4,000 ± 400 |");
     }
 
     @Test

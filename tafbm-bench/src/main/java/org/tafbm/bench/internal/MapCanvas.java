@@ -29,23 +29,31 @@ import org.locationtech.jts.geom.Geometry;
  * it to transparent with antialiasing off; only then is antialiasing switched on for the features.
  *
  * <p>The JTS-to-Java2D conversion is JTS's {@link ShapeWriter}: per polygon a {@code GeneralPath} per ring, holes
- * appended to the shell's path (even-odd rule), every vertex passed through a {@code PointTransformation} and then
- * stored as a {@code float} (jts-core 1.20, {@code ShapeWriter.appendRing} and {@code PolygonShape.addToRing}). The
- * metre-to-pixel transform is that point transformation, applied in {@code double} before the cast, not the
+ * appended to the shell's path (even-odd rule), every vertex kept passed through a {@code PointTransformation} and
+ * then stored as a {@code float} (jts-core 1.20, {@code ShapeWriter.appendRing} and {@code PolygonShape.addToRing}).
+ * The metre-to-pixel transform is that point transformation, applied in {@code double} before the cast, not the
  * {@code Graphics2D} transform: a {@code float} of an EPSG:3067 northing (~6.67e6 m) is only good to 0.5 m, a sixth
- * of a pixel at 1:10,000, while a {@code float} pixel coordinate is exact to far below a pixel. No decimation, no
- * duplicate removal (ShapeWriter's defaults): every vertex is drawn.
+ * of a pixel at 1:10,000, while a {@code float} pixel coordinate is exact to far below a pixel. Vertices are thinned
+ * as GeoTools' {@code StreamingRenderer} thins them before drawing: its maximum displacement for generalization
+ * during rendering is 0.8 px ({@code generalizationDistance = 0.8}, applied by its {@code Decimator} per axis in map
+ * units), here {@link ShapeWriter#setDecimation} with {@value #DECIMATION_PIXELS} px in metres (the same per-axis
+ * test against the last vertex kept).
  *
- * <p>Limits: this is a lower bound of a real renderer's work per feature: no labels, no reprojection, no style
- * evaluation or rule filtering, no GeoTools {@code StreamingRenderer} or {@code LiteShape2} (GeoTools' renderer is not
- * in the geotools-wrapper bundle the project builds against), no PNG encoding. Not thread-safe: one canvas per
- * request and thread, as a request's own image is.
+ * <p>Limits: an approximation of a real renderer's work per feature, not GeoServer's own: no labels, no
+ * reprojection, no style evaluation or rule filtering, no screen map, no PNG encoding; GeoTools' renderer
+ * ({@code StreamingRenderer}) is not in the geotools-wrapper bundle the project builds against. Not thread-safe: one
+ * canvas per request and thread, as a request's own image is.
  */
 public final class MapCanvas {
     /** OGC's standardized rendering pixel size in metres (0.28 mm). */
     public static final double PIXEL_METRES = 0.00028;
-    /** Largest width or height accepted, in pixels: beyond it a request is refused rather than run out of memory. */
-    public static final int MAX_SIDE = 16_384;
+    /**
+     * Most pixels accepted (a 64 MiB image, 32 × a full-screen map): beyond it a request is refused rather than
+     * allowed to take the benchmark's heap.
+     */
+    public static final long MAX_PIXELS = 16L << 20;
+    /** StreamingRenderer's default generalization distance in pixels (vertices closer on both axes are skipped). */
+    public static final double DECIMATION_PIXELS = 0.8;
     /** GeoServer's default polygon style: fill grey {@code #AAAAAA}. */
     public static final Color FILL = new Color(0xAA, 0xAA, 0xAA);
     /** GeoServer's default polygon style: outline black {@code #000000}, 1 px wide. */
@@ -58,7 +66,7 @@ public final class MapCanvas {
     private long vertices;
     private int shapes;
 
-    private MapCanvas(BufferedImage image, AffineTransform toPixels) {
+    private MapCanvas(BufferedImage image, AffineTransform toPixels, double pixel) {
         this.image = image;
         this.toPixels = toPixels;
         // the point transformation of ShapeWriter: metres to pixels in double, then ShapeWriter casts to float
@@ -67,6 +75,7 @@ public final class MapCanvas {
         double tx = toPixels.getTranslateX();
         double ty = toPixels.getTranslateY();
         this.writer = new ShapeWriter((src, dest) -> dest.setLocation(sx * src.x + tx, sy * src.y + ty));
+        writer.setDecimation(DECIMATION_PIXELS * pixel); // in map units, as ShapeWriter compares its input
         Graphics2D g = image.createGraphics();
         // the background as GeoServer clears a transparent map: antialiasing off, SRC composite, alpha 0
         g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_OFF);
@@ -85,12 +94,14 @@ public final class MapCanvas {
      * @param extent the map extent in metres (EPSG:3067 or any projected CRS in metres); not mutated
      * @param scaleDenominator the request's scale denominator
      * @return the canvas; {@link #dispose} it when the request is drawn
-     * @throws IllegalArgumentException if the extent is null or empty, the scale is not a positive finite number,
-     *     or the image would be wider or higher than {@value #MAX_SIDE} pixels
+     * @throws IllegalArgumentException if the extent is null, empty or not finite, the scale is not a positive
+     *     finite number, or the image would have more than {@value #MAX_PIXELS} pixels
      */
     public static MapCanvas open(Envelope extent, double scaleDenominator) {
-        if (extent == null || extent.isNull()) {
-            throw new IllegalArgumentException("the extent must be a non-empty envelope, not " + extent);
+        if (extent == null || extent.isNull() || !Double.isFinite(extent.getMinX())
+                || !Double.isFinite(extent.getMaxX()) || !Double.isFinite(extent.getMinY())
+                || !Double.isFinite(extent.getMaxY())) {
+            throw new IllegalArgumentException("the extent must be a non-empty finite envelope, not " + extent);
         }
         if (!(scaleDenominator > 0) || !Double.isFinite(scaleDenominator)) {
             throw new IllegalArgumentException("the scale denominator must be positive and finite, not "
@@ -99,13 +110,13 @@ public final class MapCanvas {
         double p = pixelSize(scaleDenominator);
         long w = side(extent.getWidth(), p);
         long h = side(extent.getHeight(), p);
-        if (w > MAX_SIDE || h > MAX_SIDE) {
+        if (!(w <= MAX_PIXELS && h <= MAX_PIXELS && w * h <= MAX_PIXELS)) {
             throw new IllegalArgumentException("a " + w + " × " + h + " px image for " + extent + " at 1:"
-                    + scaleDenominator + " exceeds " + MAX_SIDE + " px a side");
+                    + scaleDenominator + " exceeds " + MAX_PIXELS + " pixels");
         }
         AffineTransform t = new AffineTransform(1 / p, 0, 0, -1 / p, 1 - extent.getMinX() / p,
                 1 + extent.getMaxY() / p);
-        return new MapCanvas(new BufferedImage((int) w, (int) h, BufferedImage.TYPE_4BYTE_ABGR), t);
+        return new MapCanvas(new BufferedImage((int) w, (int) h, BufferedImage.TYPE_4BYTE_ABGR), t, p);
     }
 
     /** The ground size of one pixel in metres at 1:{@code scaleDenominator}: 0.00028 m × the denominator. */

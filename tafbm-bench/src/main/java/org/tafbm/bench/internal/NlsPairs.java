@@ -53,6 +53,21 @@ public final class NlsPairs {
     }
 
     /**
+     * The envelope of every pair's detailed and generalized footprint (a new envelope; the pairs are not changed).
+     *
+     * @param pairs the pairs, any number (none gives a null envelope)
+     * @return their envelope
+     */
+    public static Envelope envelope(Iterable<Pair> pairs) {
+        Envelope env = new Envelope();
+        for (Pair p : pairs) {
+            env.expandToInclude(p.detailed().getEnvelopeInternal());
+            env.expandToInclude(p.generalized().getEnvelopeInternal());
+        }
+        return env;
+    }
+
+    /**
      * The first {@code count} pairs of the tiled series: copy 0 is the bundled set itself, copy k is the set
      * translated to grid cell k.
      *
@@ -63,11 +78,7 @@ public final class NlsPairs {
             throw new IllegalArgumentException("count must be positive, not " + count);
         }
         List<Pair> base = bundled();
-        Envelope env = new Envelope();
-        for (Pair p : base) {
-            env.expandToInclude(p.detailed().getEnvelopeInternal());
-            env.expandToInclude(p.generalized().getEnvelopeInternal());
-        }
+        Envelope env = envelope(base);
         int copies = (count + base.size() - 1) / base.size();
         int columns = (int) Math.ceil(Math.sqrt(copies));
         double cellW = env.getWidth() + GAP;

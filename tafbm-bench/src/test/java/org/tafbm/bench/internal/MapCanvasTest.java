@@ -2,6 +2,7 @@ package org.tafbm.bench.internal;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import static org.assertj.core.data.Offset.offset;
 
 import java.awt.geom.AffineTransform;
 import java.awt.geom.NoninvertibleTransformException;
@@ -31,6 +32,7 @@ class MapCanvasTest {
     @Test
     void drawsTheFootprintFilledAndOutlinedAndNothingOutsideIt() throws NoninvertibleTransformException {
         Polygon footprint = detailed("416819348");
+        Polygon before = (Polygon) footprint.copy();
         assertThat(footprint.getNumInteriorRing()).isEqualTo(3);
         double scale = 1000;
         double px = MapCanvas.pixelSize(scale);
@@ -48,6 +50,7 @@ class MapCanvasTest {
         int outside = 0;
         int inHoles = 0;
         int dark = 0;
+        int partial = 0;
         for (int y = 0; y < img.getHeight(); y++) {
             for (int x = 0; x < img.getWidth(); x++) {
                 Point2D w = toWorld.transform(new Point2D.Double(x + 0.5, y + 0.5), null);
@@ -62,6 +65,8 @@ class MapCanvasTest {
                     inHoles += holes.locate(c) == Location.INTERIOR ? 1 : 0;
                 } else if (argb >>> 24 == 0xFF && (argb & 0xFF) < 0x55) {
                     dark++; // the black outline, at most antialiased with the grey fill
+                } else if (argb >>> 24 > 0 && argb >>> 24 < 0xFF) {
+                    partial++; // the outline's outer edge, antialiased against the transparent background
                 }
             }
         }
@@ -69,9 +74,10 @@ class MapCanvasTest {
         assertThat(outside).as("pixels far outside").isGreaterThan(1000);
         assertThat(inHoles).as("pixels deep in the courtyards, left clear").isGreaterThan(100);
         assertThat(dark).as("outline pixels").isGreaterThan(100);
+        assertThat(partial).as("antialiased pixels, partly covered").isGreaterThan(100);
         assertThat(canvas.shapes()).isEqualTo(1);
         assertThat(canvas.vertices()).isEqualTo(footprint.getNumPoints());
-        assertThat(footprint.isValid()).as("the input is not touched").isTrue();
+        assertThat(footprint.equalsExact(before)).as("the input is not touched").isTrue();
     }
 
     private static Geometry holes(Polygon p) {
@@ -87,11 +93,12 @@ class MapCanvasTest {
     void imageSizeIsTheExtentInStandardizedPixels() {
         Envelope extent = new Envelope(0, 1000, 0, 300);
         MapCanvas canvas = MapCanvas.open(extent, 10_000); // 2.8 m pixels
-        assertThat(canvas.image().getWidth()).isEqualTo((int) Math.ceil(1000 / 2.8) + 2);
-        assertThat(canvas.image().getHeight()).isEqualTo((int) Math.ceil(300 / 2.8) + 2);
+        // 1000 / 2.8 = 357.1 px, rounded up, and a pixel each side; 300 / 2.8 = 107.1
+        assertThat(canvas.image().getWidth()).isEqualTo(360);
+        assertThat(canvas.image().getHeight()).isEqualTo(110);
         Point2D corner = canvas.toPixels().transform(new Point2D.Double(0, 300), null);
-        assertThat(corner.getX()).isEqualTo(1.0, org.assertj.core.data.Offset.offset(1e-9));
-        assertThat(corner.getY()).isEqualTo(1.0, org.assertj.core.data.Offset.offset(1e-9));
+        assertThat(corner.getX()).isEqualTo(1.0, offset(1e-9));
+        assertThat(corner.getY()).isEqualTo(1.0, offset(1e-9));
         canvas.dispose();
     }
 
@@ -118,8 +125,13 @@ class MapCanvasTest {
         assertThatThrownBy(() -> MapCanvas.open(new Envelope(), 1000)).isInstanceOf(IllegalArgumentException.class);
         assertThatThrownBy(() -> MapCanvas.open(e, 0)).isInstanceOf(IllegalArgumentException.class);
         assertThatThrownBy(() -> MapCanvas.open(e, Double.NaN)).isInstanceOf(IllegalArgumentException.class);
-        // 100 km at 1:1000 is 357,143 px: refused, not an OutOfMemoryError
-        assertThatThrownBy(() -> MapCanvas.open(new Envelope(0, 100_000, 0, 10), 1000))
+        assertThatThrownBy(() -> MapCanvas.open(new Envelope(0, Double.NaN, 0, 10), 1000))
+                .isInstanceOf(IllegalArgumentException.class).hasMessageContaining("finite");
+        assertThatThrownBy(() -> MapCanvas.open(new Envelope(0, Double.POSITIVE_INFINITY, 0, 10), 1000))
+                .isInstanceOf(IllegalArgumentException.class).hasMessageContaining("finite");
+        // 10 km × 1.2 km at 1:1000 is 35,716 × 4,288 px, 153 Mpx: refused (no side alone is too long), not an
+        // OutOfMemoryError
+        assertThatThrownBy(() -> MapCanvas.open(new Envelope(0, 10_000, 0, 1_200), 1000))
                 .isInstanceOf(IllegalArgumentException.class).hasMessageContaining("exceeds");
     }
 }
