@@ -209,16 +209,12 @@ class ReportTest {
 
     @Test
     void theDrawingPairIsContextBesideAnUnchangedVerdict(@TempDir Path dir) throws Exception {
-        Path f = dir.resolve("r.json");
-        Files.writeString(f, "[" + String.join(",",
+        String text = report(dir, List.of(
                 entry("TransformationBenchmark.plainIteration", "", 1000, 100, "ns/op"),
                 entry("TransformationBenchmark.morphWarm", "", 5000, 500, "ns/op"),
                 entry("TransformationBenchmark.plainDraw", "", 4000, 400, "ns/op"),
                 // in µs, converted: 8,000 ns
-                entry("TransformationBenchmark.morphWarmDraw", "", 8, 0.4, "us/op")) + "]");
-        Path md = dir.resolve("BENCHMARKS.md");
-        Report.main(new String[] {"--out", md.toString(), f.toString()});
-        String text = Files.readString(md);
+                entry("TransformationBenchmark.morphWarmDraw", "", 8, 0.4, "us/op")));
         // the verdict: 5.00 × with relative errors 10% and 10%, still morphWarm against plainIteration
         assertThat(text).contains("| morphWarm ≤ 3 × plainIteration | 5.00 ± 0.707 × | **missed** (beyond error) |")
                 .contains("| `plainDraw` | 4,000 ± 400 |")
@@ -235,13 +231,10 @@ class ReportTest {
 
     @Test
     void aRunWithoutTheDrawingPairSaysNotMeasured(@TempDir Path dir) throws Exception {
-        Path f = dir.resolve("r.json");
-        Files.writeString(f, "[" + String.join(",",
+        String text = report(dir, List.of(
                 entry("TransformationBenchmark.plainIteration", "", 1000, 100, "ns/op"),
-                entry("TransformationBenchmark.morphWarm", "", 2000, 200, "ns/op")) + "]");
-        Path md = dir.resolve("BENCHMARKS.md");
-        Report.main(new String[] {"--out", md.toString(), f.toString()});
-        assertThat(Files.readString(md))
+                entry("TransformationBenchmark.morphWarm", "", 2000, 200, "ns/op")));
+        assertThat(text)
                 .contains("| morphWarm ≤ 3 × plainIteration | 2.00 ± 0.283 × | **met** (beyond error) |")
                 .contains("| morphWarmDraw / plainDraw | not measured: no plainDraw and morphWarmDraw result in "
                         + "this run |")
@@ -253,15 +246,21 @@ class ReportTest {
 
     @Test
     void aRunWithOneOfTheDrawingPairNamesTheMissingOne(@TempDir Path dir) throws Exception {
-        Path f = dir.resolve("r.json");
-        Files.writeString(f, "[" + String.join(",",
+        String text = report(dir, List.of(
                 entry("TransformationBenchmark.plainIteration", "", 1000, 100, "ns/op"),
-                entry("TransformationBenchmark.plainDraw", "", 4000, 400, "ns/op")) + "]");
-        Path md = dir.resolve("BENCHMARKS.md");
-        Report.main(new String[] {"--out", md.toString(), f.toString()});
-        assertThat(Files.readString(md))
+                entry("TransformationBenchmark.plainDraw", "", 4000, 400, "ns/op")));
+        assertThat(text)
                 .contains("| morphWarmDraw / plainDraw | not measured: no morphWarmDraw result in this run |")
                 .contains("| `plainDraw` | 4,000 ± 400 |");
+    }
+
+    /** BENCHMARKS.md as Report writes it from a JSON file of the given entries. */
+    private static String report(Path dir, List<String> entries) throws Exception {
+        Path f = dir.resolve("r.json");
+        Files.writeString(f, "[" + String.join(",", entries) + "]");
+        Path md = dir.resolve("BENCHMARKS.md");
+        Report.main(new String[] {"--out", md.toString(), f.toString()});
+        return Files.readString(md);
     }
 
     @Test
