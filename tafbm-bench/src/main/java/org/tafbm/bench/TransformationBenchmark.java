@@ -2,6 +2,7 @@ package org.tafbm.bench;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
+import java.util.Arrays;
 import java.util.Locale;
 import java.util.concurrent.TimeUnit;
 import org.geotools.api.feature.simple.SimpleFeatureType;
@@ -149,7 +150,7 @@ public class TransformationBenchmark {
 
         final void build(int sets) {
             NlsPairs.Pair[] pairs = NlsPairs.tiled(sets * FEATURES);
-            extent = NlsPairs.envelope(java.util.Arrays.asList(pairs).subList(0, FEATURES));
+            extent = NlsPairs.envelope(Arrays.asList(pairs).subList(0, FEATURES));
             SimpleFeatureType type = type();
             layers = new SimpleFeatureCollection[sets];
             for (int s = 0; s < sets; s++) {
